@@ -1,0 +1,74 @@
+#pragma once
+// The pipeline as data (pipeline.json): which implementation serves each service, with what
+// parameters, and the action steps of one picking cycle.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/core/error.hpp"
+#include "engine/services/path_planning.hpp"
+#include "engine/services/service.hpp"
+
+namespace pdk::pipeline {
+
+/// pipeline.json format this engine writes and reads.
+inline constexpr int kPipelineFormat = 1;
+
+/// Which implementation serves a service, with its parameters.
+struct ServiceBinding {
+  std::string plugin;            ///< implementation name, e.g. "VirtualCapture"
+  nlohmann::json params = nlohmann::json::object();
+};
+
+/// Where an action step moves the robot.
+enum class StepTarget {
+  Home,      ///< the cell's home joints
+  PrePick,   ///< the chosen grasp backed off along its approach axis
+  Pick,      ///< the chosen grasp
+  PostPick,  ///< back to the pre-pick pose, carrying the part
+  Drop       ///< the cell's drop joints
+};
+
+/// What the tool does once a step's motion is done.
+enum class StepTool { None, Grip, Release };
+
+/// One action step: a motion, then a tool command.
+struct ActionStep {
+  std::string name;
+  StepTarget target = StepTarget::Home;
+  MotionType motion = MotionType::Free;
+  StepTool tool = StepTool::None;
+};
+
+/// Cycle-level settings.
+struct CycleSettings {
+  int maxGraspAttempts = 5;         ///< grasps tried for planning before the cycle gives up
+  int maxConsecutiveFailures = 3;   ///< failed cycles in a row before the run faults
+  double speedOverride = 100;       ///< percent of the robot's limits
+  int planningBudgetMs = 2000;      ///< per motion
+  std::uint64_t seed = 1;           ///< for every random choice of virtual services
+};
+
+/// The whole pipeline description.
+struct PipelineSpec {
+  std::string name;
+  std::map<ServiceType, ServiceBinding> services;
+  std::vector<ActionStep> steps;
+  CycleSettings cycle;
+};
+
+/// The standard cycle: home, pre-pick, pick (grip), post-pick, drop (release), home.
+std::vector<ActionStep> standardSteps();
+
+std::string_view toString(StepTarget target);
+std::string_view toString(StepTool tool);
+std::string_view toString(MotionType motion);
+
+/// Parses pipeline.json; the error names the dotted path of the first bad field.
+Result<PipelineSpec> pipelineFromJson(const nlohmann::json& json);
+nlohmann::json toJson(const PipelineSpec& spec);
+
+}  // namespace pdk::pipeline

@@ -1,0 +1,60 @@
+#pragma once
+// What a cycle and a run report: the figures `pdk run` prints and writes as JSON.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace pdk::pipeline {
+
+/// How a cycle ended.
+enum class CycleOutcome {
+  Picked,      ///< a part was picked and dropped
+  BinEmpty,    ///< localization found no part
+  NoGrasp,     ///< parts were found but no grasp could be planned
+  PickFailed,  ///< the gripper got no part or lost it; the cell can go on
+  Aborted,     ///< stopped or emergency-stopped
+  Faulted      ///< a fault that needs the operator
+};
+
+std::string_view toString(CycleOutcome outcome);
+
+/// Wall-clock compute time per stage, seconds.
+struct StageTimes {
+  double capture = 0, localization = 0, grasping = 0, planning = 0;
+  double total() const { return capture + localization + grasping + planning; }
+};
+
+/// One cycle's figures.
+struct CycleReport {
+  int cycle = 0;
+  CycleOutcome outcome = CycleOutcome::Faulted;
+  std::int64_t pickedObject = -1;
+  int posesFound = 0;
+  int graspsConsidered = 0;
+  double acquisitionSeconds = 0;  ///< sensor time (cell clock)
+  double motionSeconds = 0;       ///< robot time (cell clock)
+  double toolSeconds = 0;         ///< gripper time (cell clock)
+  StageTimes compute;             ///< wall-clock compute
+  /// Cycle time on the cell clock: sensor + compute + motion + tool (they happen in sequence).
+  double cycleSeconds() const { return acquisitionSeconds + compute.total() + motionSeconds + toolSeconds; }
+  std::string message;
+};
+
+/// A whole run.
+struct RunReport {
+  std::vector<CycleReport> cycles;
+  int picks = 0;
+  int failedCycles = 0;
+  bool binEmpty = false;
+  std::string endReason;
+  double totalCycleSeconds() const;
+  double totalComputeSeconds() const;
+};
+
+nlohmann::json toJson(const CycleReport& report);
+nlohmann::json toJson(const RunReport& report);
+
+}  // namespace pdk::pipeline

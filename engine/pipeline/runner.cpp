@@ -1,0 +1,557 @@
+#include "engine/pipeline/runner.hpp"
+
+#include <chrono>
+
+#include "engine/pipeline/validation.hpp"
+
+namespace pdk::pipeline {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// The scene cloud in the world frame, for the planner's octree.
+PointCloud toWorld(const Frame& frame) {
+  PointCloud world;
+  world.points.reserve(frame.cloud.validCount());
+  const Eigen::Isometry3f t = frame.worldFromCamera.cast<float>();
+  for (const auto& p : frame.cloud.points)
+    if (p.allFinite()) world.points.push_back(t * p);
+  world.width = world.points.size();
+  world.height = 1;
+  return world;
+}
+
+Pose prePickPose(const Grasp& grasp) {
+  return grasp.tcpPose * Eigen::Translation3d(0, 0, -grasp.approachDistance);
+}
+
+}  // namespace
+
+struct PipelineRunner::PlannedStep {
+  const ActionStep* step = nullptr;
+  std::shared_ptr<const JointTrajectory> trajectory;
+};
+
+struct PipelineRunner::CycleContext {
+  CycleReport report;
+  std::shared_ptr<const Frame> frame;
+  PointCloud worldCloud;
+  std::vector<ObjectPose> poses;
+  std::optional<Grasp> grasp;
+  std::vector<PlannedStep> plan;
+};
+
+PipelineRunner::PipelineRunner(std::shared_ptr<const plugin::Registry> registry)
+    : registry_(std::move(registry)) {}
+
+PipelineRunner::~PipelineRunner() { disconnect(); }
+
+void PipelineRunner::addObserver(EventObserver observer) { observers_.push_back(std::move(observer)); }
+
+void PipelineRunner::emit(Event event) {
+  event.cycle = cycle_;
+  event.simTime = clock_;
+  if (event.type != EventType::StateChanged) event.state = state_.load();
+  for (const auto& observer : observers_) observer(event);
+}
+
+void PipelineRunner::setState(CycleState state) {
+  if (state_.exchange(state) == state) return;
+  Event e;
+  e.type = EventType::StateChanged;
+  e.state = state;
+  e.message = std::string(toString(state));
+  emit(std::move(e));
+}
+
+void PipelineRunner::setActivity(Activity activity) {
+  Event e;
+  e.type = EventType::ActivityChanged;
+  e.activity = activity;
+  e.message = std::string(toString(activity));
+  emit(std::move(e));
+}
+
+void PipelineRunner::log(LogLevel level, const std::string& message) {
+  Event e;
+  e.type = EventType::Log;
+  e.message = (level == LogLevel::Warning ? "warning: " : level == LogLevel::Error ? "error: " : "") + message;
+  emit(std::move(e));
+}
+
+Status PipelineRunner::load(const cell::Cell& cell, const PipelineSpec& spec,
+                            const std::filesystem::path& dataDir) {
+  if (state_ == CycleState::Running || state_ == CycleState::Paused)
+    return fail(ErrorCode::InvalidInput, "cannot load a pipeline while one is running; stop it first");
+  disconnect();
+  loaded_ = false;
+  services_.clear();
+
+  const auto issues = validatePipeline(spec, *registry_, cell);
+  if (!issues.empty())
+    return fail(ErrorCode::InvalidParameter, "the pipeline is not valid:\n" + params::describe(issues));
+  cell_ = cell;
+  spec_ = spec;
+  simulation_ = std::make_shared<sim::SimulatedCell>();
+  context_ = ServiceContext{};
+  context_.cell = &cell_;
+  context_.dataDir = dataDir;
+  context_.simulation = simulation_;
+  context_.seed = spec.cycle.seed;
+  context_.log = [this](LogLevel level, const std::string& message) { log(level, message); };
+
+  // One instance per binding, except that one camera implementation bound to both capture
+  // services is one device and gets one instance.
+  std::map<ServiceType, std::shared_ptr<Service>> instances;
+  for (const auto& [type, binding] : spec.services) {
+    if (type == ServiceType::Capture2D) {
+      const auto& b3 = spec.services.at(ServiceType::Capture3D);
+      if (b3.plugin == binding.plugin && b3.params == binding.params) continue;
+    }
+    auto instance = registry_->create(type, binding.plugin);
+    if (!instance) return std::unexpected(instance.error());
+    const auto* impl = registry_->find(type, binding.plugin);
+    const auto params = params::withDefaults(impl->schema, binding.params);
+    if (auto status = (*instance)->configure(params, context_); !status)
+      return fail(status.error().code, "configuring " + std::string(toKey(type)) + " '" +
+                                           binding.plugin + "' failed: " + status.error().message);
+    instances[type] = *instance;
+    services_.push_back(*instance);
+  }
+  if (!instances.contains(ServiceType::Capture2D) && spec.services.contains(ServiceType::Capture2D))
+    instances[ServiceType::Capture2D] = instances[ServiceType::Capture3D];
+
+  auto cast = [&]<class T>(std::shared_ptr<T>& out, ServiceType type) -> Status {
+    if (!instances.contains(type)) return {};
+    out = std::dynamic_pointer_cast<T>(instances[type]);
+    if (!out)
+      return fail(ErrorCode::PluginError, "'" + spec.services.at(type).plugin + "' does not implement " +
+                                              std::string(toKey(type)));
+    return {};
+  };
+  for (auto status : {cast(capture3d_, ServiceType::Capture3D), cast(capture2d_, ServiceType::Capture2D),
+                      cast(localization_, ServiceType::Localization), cast(grasping_, ServiceType::Grasping),
+                      cast(planner_, ServiceType::PathPlanning), cast(robot_, ServiceType::RobotControl),
+                      cast(gripper_, ServiceType::GripperControl)})
+    if (!status) return status;
+
+  avoid_.clear();
+  cycle_ = 0;
+  consecutiveFailures_ = 0;
+  clock_ = 0;
+  loaded_ = true;
+  setState(CycleState::Idle);
+  return {};
+}
+
+Status PipelineRunner::connect() {
+  if (!loaded_) return fail(ErrorCode::InvalidInput, "no pipeline is loaded");
+  if (connected_) return {};
+  for (const auto& service : services_) {
+    if (auto status = service->connect(stopSource_.get_token()); !status) {
+      disconnect();
+      return status;
+    }
+  }
+  connected_ = true;
+  if (auto status = robot_->setSpeedOverride(spec_.cycle.speedOverride); !status) return status;
+  return {};
+}
+
+void PipelineRunner::disconnect() {
+  if (!connected_) return;
+  for (auto it = services_.rbegin(); it != services_.rend(); ++it) (*it)->disconnect();
+  connected_ = false;
+}
+
+void PipelineRunner::pause() {
+  if (state_ != CycleState::Running) return;
+  pauseRequested_ = true;
+  setState(CycleState::Paused);
+}
+
+void PipelineRunner::resume() {
+  {
+    std::lock_guard lock(pauseMutex_);
+    pauseRequested_ = false;
+  }
+  pauseChanged_.notify_all();
+  if (state_ == CycleState::Paused) setState(CycleState::Running);
+}
+
+void PipelineRunner::requestStop() {
+  stopRequested_ = true;
+  resume();
+  if (state_ == CycleState::Running) setState(CycleState::Stopping);
+}
+
+void PipelineRunner::emergencyStop() {
+  stopSource_.request_stop();
+  if (robot_) robot_->halt();
+  if (gripper_) gripper_->halt();
+  stopRequested_ = true;
+  resume();
+  setState(CycleState::Faulted);
+  Event e;
+  e.type = EventType::Fault;
+  e.error = Error{ErrorCode::Aborted, "emergency stop"};
+  e.message = "Emergency stop: robot and tool halted. Check the cell, then reset to continue.";
+  emit(std::move(e));
+}
+
+Status PipelineRunner::reset() {
+  if (state_ == CycleState::Running || state_ == CycleState::Paused)
+    return fail(ErrorCode::InvalidInput, "the cell is running; stop it before a reset");
+  stopSource_ = std::stop_source();
+  stopRequested_ = false;
+  consecutiveFailures_ = 0;
+  setState(CycleState::Idle);
+  return {};
+}
+
+bool PipelineRunner::waitIfPaused() {
+  std::unique_lock lock(pauseMutex_);
+  pauseChanged_.wait(lock, [&] { return !pauseRequested_.load() || stopSource_.stop_requested(); });
+  return !stopSource_.stop_requested();
+}
+
+void PipelineRunner::fault(CycleReport& report, const Error& error, const std::string& whatToDo) {
+  report.outcome = CycleOutcome::Faulted;
+  report.message = error.describe();
+  Event e;
+  e.type = EventType::Fault;
+  e.error = error;
+  e.message = error.message + ". " + whatToDo;
+  setState(CycleState::Faulted);
+  emit(std::move(e));
+}
+
+bool PipelineRunner::perceive(CycleContext& ctx) {
+  setActivity(Activity::Capturing);
+  const auto start = Clock::now();
+  auto frame = capture3d_->capture3D(stopSource_.get_token());
+  if (!frame && frame.error().code == ErrorCode::Timeout) {
+    log(LogLevel::Warning, "capture timed out, retrying once: " + frame.error().message);
+    frame = capture3d_->capture3D(stopSource_.get_token());
+  }
+  if (frame && capture2d_ && capture2d_.get() != dynamic_cast<Capture2D*>(capture3d_.get())) {
+    auto image = capture2d_->capture2D(stopSource_.get_token());
+    if (!image) frame = std::unexpected(image.error());
+    else {
+      frame->gray = std::move(image->gray);
+      frame->acquisitionSeconds += image->acquisitionSeconds;
+    }
+  }
+  ctx.report.compute.capture = secondsSince(start);
+  if (!frame) {
+    if (frame.error().code == ErrorCode::Aborted) {
+      ctx.report.outcome = CycleOutcome::Aborted;
+      return false;
+    }
+    fault(ctx.report, frame.error(), "Check the camera's connection and trigger, then reset.");
+    return false;
+  }
+  ctx.report.acquisitionSeconds = frame->acquisitionSeconds;
+  ctx.frame = std::make_shared<const Frame>(std::move(*frame));
+  Event e;
+  e.type = EventType::FrameCaptured;
+  e.frame = ctx.frame;
+  emit(std::move(e));
+  return true;
+}
+
+bool PipelineRunner::localize(CycleContext& ctx) {
+  setActivity(Activity::Localizing);
+  const auto start = Clock::now();
+  auto poses = localization_->localize(*ctx.frame, stopSource_.get_token());
+  ctx.report.compute.localization = secondsSince(start);
+  if (!poses) {
+    if (poses.error().code == ErrorCode::Aborted) {
+      ctx.report.outcome = CycleOutcome::Aborted;
+      return false;
+    }
+    fault(ctx.report, poses.error(), "Check the localization parameters and the captured frame.");
+    return false;
+  }
+  ctx.poses = std::move(*poses);
+  ctx.report.posesFound = static_cast<int>(ctx.poses.size());
+  Event e;
+  e.type = EventType::PosesFound;
+  e.poses = ctx.poses;
+  e.frame = ctx.frame;
+  emit(std::move(e));
+  if (ctx.poses.empty()) {
+    ctx.report.outcome = CycleOutcome::BinEmpty;
+    ctx.report.message = "no part found: the bin is empty";
+    return false;
+  }
+  return true;
+}
+
+Result<std::vector<PipelineRunner::PlannedStep>> PipelineRunner::planSequence(
+    const Grasp& grasp, const std::vector<double>& start, const PointCloud* sceneCloud,
+    double& planSeconds) {
+  std::vector<PlannedStep> plan;
+  std::vector<double> from = start;
+  bool carrying = false;
+  for (const auto& step : spec_.steps) {
+    MotionRequest request;
+    request.start = from;
+    request.type = step.motion;
+    request.speedScale = spec_.cycle.speedOverride / 100.0;
+    request.budget = std::chrono::milliseconds(spec_.cycle.planningBudgetMs);
+    request.targetObjectId = grasp.objectId;
+    request.sceneCloud = carrying ? nullptr : sceneCloud;
+    if (carrying) request.attachedPartInTcp = grasp.partInTcp;
+    switch (step.target) {
+      case StepTarget::Home: request.goal = cell_.homeJoints; break;
+      case StepTarget::Drop: request.goal = cell_.dropJoints; break;
+      case StepTarget::PrePick: request.goal = prePickPose(grasp); break;
+      case StepTarget::Pick: request.goal = grasp.tcpPose; break;
+      case StepTarget::PostPick: request.goal = prePickPose(grasp); break;
+    }
+    const auto t0 = Clock::now();
+    auto trajectory = planner_->plan(request, stopSource_.get_token());
+    planSeconds += secondsSince(t0);
+    if (!trajectory)
+      return fail(trajectory.error().code, "step '" + step.name + "': " + trajectory.error().message);
+    if (trajectory->empty())
+      return fail(ErrorCode::PlanningFailed, "step '" + step.name + "': the planner returned an empty trajectory");
+    from = trajectory->points.back().positions;
+    plan.push_back({&step, std::make_shared<const JointTrajectory>(std::move(*trajectory))});
+    if (step.tool == StepTool::Grip) carrying = true;
+    if (step.tool == StepTool::Release) carrying = false;
+  }
+  return plan;
+}
+
+bool PipelineRunner::chooseGrasp(CycleContext& ctx) {
+  setActivity(Activity::Grasping);
+  auto state = robot_->jointState();
+  if (!state) {
+    fault(ctx.report, state.error(), "Check the robot controller link, then reset.");
+    return false;
+  }
+  GraspRequest request;
+  request.frame = ctx.frame.get();
+  request.objects = ctx.poses;
+  request.avoidObjectIds = avoid_;
+  request.robotState = *state;
+  const auto start = Clock::now();
+  auto grasps = grasping_->computeGrasps(request, stopSource_.get_token());
+  ctx.report.compute.grasping = secondsSince(start);
+  if (!grasps) {
+    if (grasps.error().code == ErrorCode::Aborted) {
+      ctx.report.outcome = CycleOutcome::Aborted;
+      return false;
+    }
+    fault(ctx.report, grasps.error(), "Check the grasping parameters and the part's grasp points.");
+    return false;
+  }
+
+  setActivity(Activity::Planning);
+  ctx.worldCloud = toWorld(*ctx.frame);
+  std::set<std::int64_t> tried;
+  std::string lastFailure = "no grasp candidate for the found parts";
+  for (const auto& grasp : *grasps) {
+    if (ctx.report.graspsConsidered >= spec_.cycle.maxGraspAttempts) break;
+    if (avoid_.contains(grasp.objectId)) continue;
+    ++ctx.report.graspsConsidered;
+    tried.insert(grasp.objectId);
+    auto plan = planSequence(grasp, state->positions, &ctx.worldCloud, ctx.report.compute.planning);
+    if (plan) {
+      ctx.grasp = grasp;
+      ctx.plan = std::move(*plan);
+      Event e;
+      e.type = EventType::GraspChosen;
+      e.grasp = grasp;
+      emit(std::move(e));
+      for (const auto& planned : ctx.plan) {
+        Event t;
+        t.type = EventType::TrajectoryPlanned;
+        t.step = planned.step->name;
+        t.trajectory = planned.trajectory;
+        emit(std::move(t));
+      }
+      return true;
+    }
+    if (plan.error().code == ErrorCode::Aborted) {
+      ctx.report.outcome = CycleOutcome::Aborted;
+      return false;
+    }
+    lastFailure = "part " + std::to_string(grasp.objectId) + ": " + plan.error().describe();
+    log(LogLevel::Info, "grasp rejected by planning, " + lastFailure);
+  }
+  // Parts none of whose grasps could be planned are not tried again in this run.
+  avoid_.insert(tried.begin(), tried.end());
+  ctx.report.outcome = CycleOutcome::NoGrasp;
+  ctx.report.message = "no plannable grasp (" + std::to_string(ctx.report.graspsConsidered) +
+                       " tried); last: " + lastFailure;
+  return false;
+}
+
+bool PipelineRunner::act(CycleContext& ctx) {
+  const auto objectId = ctx.grasp->objectId;
+  bool carrying = false;
+  for (const auto& planned : ctx.plan) {
+    if (!waitIfPaused()) {
+      ctx.report.outcome = CycleOutcome::Aborted;
+      ctx.report.message = "aborted during step '" + planned.step->name + "'";
+      return false;
+    }
+    const auto& step = *planned.step;
+    setActivity(step.target == StepTarget::Pick ? Activity::Picking
+                : step.target == StepTarget::Drop ? Activity::Dropping
+                                                  : Activity::Moving);
+    auto executed = robot_->execute(*planned.trajectory, stopSource_.get_token());
+    if (!executed) {
+      if (executed.error().code == ErrorCode::Aborted) {
+        ctx.report.outcome = CycleOutcome::Aborted;
+        ctx.report.message = "aborted during step '" + step.name + "'";
+        return false;
+      }
+      fault(ctx.report, executed.error(),
+            "The robot stopped during '" + step.name + "'. Check the robot, move it clear, then reset.");
+      return false;
+    }
+    ctx.report.motionSeconds += executed->durationSeconds;
+    clock_ += executed->durationSeconds;
+
+    // While carrying, check after every motion that the part is still there.
+    if (carrying) {
+      auto tool = gripper_->state();
+      if (tool && !tool->holding) {
+        avoid_.insert(objectId);
+        ctx.report.outcome = CycleOutcome::PickFailed;
+        ctx.report.message = "part " + std::to_string(objectId) + " was lost during '" + step.name + "'";
+        Event e;
+        e.type = EventType::Fault;
+        e.error = Error{ErrorCode::LostPart, ctx.report.message};
+        e.message = ctx.report.message + ". It fell back; the cell goes on with the next cycle.";
+        emit(std::move(e));
+        return false;
+      }
+    }
+
+    double toolSeconds = 0;
+    if (step.tool != StepTool::None) {
+      ToolCommand command;
+      command.action = step.tool == StepTool::Grip ? ToolAction::Grip : ToolAction::Release;
+      auto result = gripper_->command(command, stopSource_.get_token());
+      if (!result) {
+        if (result.error().code == ErrorCode::LostPart) {
+          // Nothing was gripped: release to be safe, avoid this part, go on next cycle.
+          (void)gripper_->command({ToolAction::Release}, stopSource_.get_token());
+          avoid_.insert(objectId);
+          ctx.report.outcome = CycleOutcome::PickFailed;
+          ctx.report.message = "grip failed on part " + std::to_string(objectId) + ": " + result.error().message;
+          Event e;
+          e.type = EventType::Fault;
+          e.error = result.error();
+          e.message = result.error().message + ". The part is skipped; the cell goes on.";
+          emit(std::move(e));
+          return false;
+        }
+        fault(ctx.report, result.error(), "Check the gripper's supply and connection, then reset.");
+        return false;
+      }
+      toolSeconds = result->durationSeconds;
+      carrying = step.tool == StepTool::Grip;
+    }
+    ctx.report.toolSeconds += toolSeconds;
+    clock_ += toolSeconds;
+
+    Event e;
+    e.type = EventType::StepExecuted;
+    e.step = step.name;
+    e.seconds = executed->durationSeconds + toolSeconds;
+    emit(std::move(e));
+  }
+  ctx.report.outcome = CycleOutcome::Picked;
+  ctx.report.pickedObject = objectId;
+  ctx.report.message = "picked part " + std::to_string(objectId);
+  return true;
+}
+
+CycleReport PipelineRunner::runCycle() {
+  CycleContext ctx;
+  if (!loaded_) {
+    ctx.report.message = "no pipeline is loaded";
+    return ctx.report;
+  }
+  if (state_ == CycleState::Faulted) {
+    ctx.report.message = "the cell is faulted; reset it first";
+    return ctx.report;
+  }
+  if (!connected_) {
+    if (auto status = connect(); !status) {
+      fault(ctx.report, status.error(), "Check the service connections, then reset.");
+      return ctx.report;
+    }
+  }
+  ++cycle_;
+  ctx.report.cycle = cycle_;
+  if (state_ == CycleState::Idle) setState(CycleState::Running);
+  Event started;
+  started.type = EventType::CycleStarted;
+  emit(std::move(started));
+
+  const bool picked = waitIfPaused() && perceive(ctx) && localize(ctx) && chooseGrasp(ctx) && act(ctx);
+  if (!picked && ctx.report.outcome == CycleOutcome::Picked) ctx.report.outcome = CycleOutcome::Aborted;
+  clock_ += ctx.report.acquisitionSeconds + ctx.report.compute.total();
+  if (simulation_) simulation_->advanceClock(ctx.report.acquisitionSeconds + ctx.report.compute.total());
+
+  if (ctx.report.outcome == CycleOutcome::Picked || ctx.report.outcome == CycleOutcome::BinEmpty)
+    consecutiveFailures_ = 0;
+  else if (ctx.report.outcome == CycleOutcome::NoGrasp || ctx.report.outcome == CycleOutcome::PickFailed)
+    ++consecutiveFailures_;
+  setActivity(Activity::None);
+  Event finished;
+  finished.type = EventType::CycleFinished;
+  finished.message = std::string(toString(ctx.report.outcome)) +
+                     (ctx.report.message.empty() ? "" : ": " + ctx.report.message);
+  emit(std::move(finished));
+  if (consecutiveFailures_ >= spec_.cycle.maxConsecutiveFailures && state_ != CycleState::Faulted) {
+    fault(ctx.report, {ErrorCode::PlanningFailed, std::to_string(consecutiveFailures_) + " cycles in a row failed"},
+          "Check the grasp points, the bin position and the robot's reach, then reset.");
+  }
+  return ctx.report;
+}
+
+RunReport PipelineRunner::run(int maxCycles) {
+  RunReport run;
+  stopRequested_ = false;
+  while (maxCycles <= 0 || static_cast<int>(run.cycles.size()) < maxCycles) {
+    if (stopRequested_) {
+      run.endReason = "stopped by the operator";
+      break;
+    }
+    auto report = runCycle();
+    run.cycles.push_back(report);
+    if (report.outcome == CycleOutcome::Picked) ++run.picks;
+    if (report.outcome == CycleOutcome::NoGrasp || report.outcome == CycleOutcome::PickFailed) ++run.failedCycles;
+    if (report.outcome == CycleOutcome::BinEmpty) {
+      run.binEmpty = true;
+      run.endReason = "the bin is empty";
+      break;
+    }
+    if (report.outcome == CycleOutcome::Aborted) {
+      run.endReason = "aborted: " + report.message;
+      break;
+    }
+    if (state_ == CycleState::Faulted) {
+      run.endReason = "faulted: " + report.message;
+      break;
+    }
+  }
+  if (run.endReason.empty()) run.endReason = "cycle limit reached";
+  if (state_ != CycleState::Faulted) setState(CycleState::Idle);
+  return run;
+}
+
+}  // namespace pdk::pipeline

@@ -1,0 +1,118 @@
+#pragma once
+// Runs a picking pipeline: perception -> cognition -> action, cycle after cycle.
+
+#include <atomic>
+#include <condition_variable>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <stop_token>
+#include <vector>
+
+#include "engine/cell/cell.hpp"
+#include "engine/pipeline/events.hpp"
+#include "engine/pipeline/pipeline_spec.hpp"
+#include "engine/pipeline/reports.hpp"
+#include "engine/plugin/registry.hpp"
+#include "engine/services/services.hpp"
+#include "engine/sim/simulated_cell.hpp"
+
+namespace pdk::pipeline {
+
+/// Loads a validated pipeline into service instances and runs its cycles.
+///
+/// Threading: load/connect/run* are called from one worker thread; pause, resume, requestStop,
+/// emergencyStop and state may be called from any thread. Observers are called on the worker.
+///
+/// Fault reactions (see docs/architecture.md): a failed plan tries the next grasp; a part the
+/// gripper did not get or lost is put on the avoid list and the next cycle goes on; capture
+/// time-outs are retried once; robot and other hardware faults fault the run (operator reset).
+class PipelineRunner {
+ public:
+  explicit PipelineRunner(std::shared_ptr<const plugin::Registry> registry);
+  ~PipelineRunner();
+
+  /// Validates the pipeline as a whole, creates and configures every service. The data folder
+  /// holds the files the cell refers to. Any problem comes back with every issue listed.
+  Status load(const cell::Cell& cell, const PipelineSpec& spec, const std::filesystem::path& dataDir);
+  /// Connects every service (hardware links, simulations).
+  Status connect();
+  /// Disconnects every service; safe to call twice.
+  void disconnect();
+
+  /// Runs one cycle (the monitor's Step).
+  CycleReport runCycle();
+  /// Runs cycles until `maxCycles` (0: until the bin is empty), a stop, or a fault.
+  RunReport run(int maxCycles);
+
+  /// Pauses at the next step boundary.
+  void pause();
+  void resume();
+  /// Cycle stop: the current cycle finishes, then the run ends.
+  void requestStop();
+  /// Halts robot and tool at once, aborts the cycle and faults the run.
+  void emergencyStop();
+  /// Leaves Faulted (after an emergency stop or a fault) so the run can start again.
+  Status reset();
+
+  CycleState state() const { return state_.load(); }
+  /// Adds an observer; call before running.
+  void addObserver(EventObserver observer);
+
+  const cell::Cell& cell() const { return cell_; }
+  const PipelineSpec& spec() const { return spec_; }
+  std::shared_ptr<sim::SimulatedCell> simulation() const { return simulation_; }
+  /// Cell clock: sum of sensor, compute, motion and tool time so far.
+  double cellClock() const { return clock_; }
+
+ private:
+  struct PlannedStep;
+  struct CycleContext;
+
+  void setState(CycleState state);
+  void emit(Event event);
+  void setActivity(Activity activity);
+  void log(LogLevel level, const std::string& message);
+  /// Blocks while paused; false when the cycle must end (stop or emergency stop).
+  bool waitIfPaused();
+  void fault(CycleReport& report, const Error& error, const std::string& whatToDo);
+
+  bool perceive(CycleContext& ctx);
+  bool localize(CycleContext& ctx);
+  bool chooseGrasp(CycleContext& ctx);
+  Result<std::vector<PlannedStep>> planSequence(const Grasp& grasp, const std::vector<double>& start,
+                                                const PointCloud* sceneCloud, double& planSeconds);
+  bool act(CycleContext& ctx);
+
+  std::shared_ptr<const plugin::Registry> registry_;
+  cell::Cell cell_;
+  PipelineSpec spec_;
+  ServiceContext context_;
+  std::shared_ptr<sim::SimulatedCell> simulation_;
+
+  std::shared_ptr<Capture3D> capture3d_;
+  std::shared_ptr<Capture2D> capture2d_;
+  std::shared_ptr<Localization> localization_;
+  std::shared_ptr<Grasping> grasping_;
+  std::shared_ptr<PathPlanning> planner_;
+  std::shared_ptr<RobotControl> robot_;
+  std::shared_ptr<GripperControl> gripper_;
+  std::vector<std::shared_ptr<Service>> services_;  ///< unique instances, in connect order
+
+  std::vector<EventObserver> observers_;
+  std::atomic<CycleState> state_{CycleState::Idle};
+  std::atomic<bool> pauseRequested_{false};
+  std::atomic<bool> stopRequested_{false};
+  std::mutex pauseMutex_;
+  std::condition_variable pauseChanged_;
+  std::stop_source stopSource_;
+  std::set<std::int64_t> avoid_;
+  int cycle_ = 0;
+  int consecutiveFailures_ = 0;
+  double clock_ = 0;
+  bool loaded_ = false;
+  bool connected_ = false;
+};
+
+}  // namespace pdk::pipeline

@@ -1,0 +1,95 @@
+#include "engine/pipeline/validation.hpp"
+
+namespace pdk::pipeline {
+
+namespace {
+
+bool isRequired(ServiceType type) { return type != ServiceType::Capture2D; }
+
+void checkSteps(const PipelineSpec& spec, const cell::Cell& cell, std::vector<params::Issue>& out) {
+  if (spec.steps.empty()) {
+    out.push_back({"steps", "a cycle needs at least one action step"});
+    return;
+  }
+  int grips = 0, releases = 0;
+  bool pickSeen = false;
+  for (std::size_t i = 0; i < spec.steps.size(); ++i) {
+    const auto& step = spec.steps[i];
+    const std::string path = "steps[" + std::to_string(i) + "]";
+    if (step.tool == StepTool::Grip) {
+      ++grips;
+      if (step.target != StepTarget::Pick)
+        out.push_back({path + ".tool", "grip belongs to the pick step, not '" + step.name + "'"});
+    }
+    if (step.tool == StepTool::Release) {
+      ++releases;
+      if (grips == 0) out.push_back({path + ".tool", "releases before any grip"});
+    }
+    if (step.target == StepTarget::Pick) pickSeen = true;
+    if ((step.target == StepTarget::PostPick || step.target == StepTarget::Drop) && !pickSeen)
+      out.push_back({path + ".target", "'" + std::string(toString(step.target)) +
+                                           "' comes before the pick step"});
+  }
+  if (grips != 1) out.push_back({"steps", "a cycle needs exactly one grip (on the pick step)"});
+  if (releases != 1) out.push_back({"steps", "a cycle needs exactly one release"});
+
+  auto needsJoints = [&](StepTarget target, const std::vector<double>& joints, const char* field) {
+    for (const auto& step : spec.steps)
+      if (step.target == target && joints.empty()) {
+        out.push_back({std::string("cell.") + field, "is empty but step '" + step.name + "' needs it"});
+        return;
+      }
+  };
+  needsJoints(StepTarget::Home, cell.homeJoints, "home_joints");
+  needsJoints(StepTarget::Drop, cell.dropJoints, "drop_joints");
+}
+
+}  // namespace
+
+std::vector<params::Issue> validatePipeline(const PipelineSpec& spec,
+                                            const plugin::Registry& registry,
+                                            const cell::Cell& cell) {
+  std::vector<params::Issue> issues;
+  for (const auto type : allServiceTypes()) {
+    const std::string path = "services." + std::string(toKey(type));
+    const auto binding = spec.services.find(type);
+    if (binding == spec.services.end()) {
+      if (isRequired(type)) issues.push_back({path, "is required but no implementation is chosen"});
+      continue;
+    }
+    const auto* impl = registry.find(type, binding->second.plugin);
+    if (!impl) {
+      std::string known;
+      for (const auto* other : registry.implementations(type))
+        known += (known.empty() ? "" : ", ") + other->name;
+      issues.push_back({path + ".plugin", "'" + binding->second.plugin +
+                                              "' is not a loaded implementation (available: " +
+                                              (known.empty() ? "none" : known) + ")"});
+      continue;
+    }
+    auto paramIssues = params::validate(impl->schema, binding->second.params, path + ".params");
+    issues.insert(issues.end(), paramIssues.begin(), paramIssues.end());
+  }
+
+  const auto& c = spec.cycle;
+  if (c.maxGraspAttempts < 1) issues.push_back({"cycle.max_grasp_attempts", "must be at least 1"});
+  if (c.maxConsecutiveFailures < 1)
+    issues.push_back({"cycle.max_consecutive_failures", "must be at least 1"});
+  if (c.speedOverride < 1 || c.speedOverride > 100)
+    issues.push_back({"cycle.speed_override", "must be between 1 and 100 %"});
+  if (c.planningBudgetMs < 1) issues.push_back({"cycle.planning_budget_ms", "must be at least 1 ms"});
+
+  checkSteps(spec, cell, issues);
+  if (!cell.homeJoints.empty() && !cell.dropJoints.empty() &&
+      cell.homeJoints.size() != cell.dropJoints.size())
+    issues.push_back({"cell.drop_joints", "has " + std::to_string(cell.dropJoints.size()) +
+                                              " values but home_joints has " +
+                                              std::to_string(cell.homeJoints.size())});
+  if (cell.part.graspPoints.empty())
+    issues.push_back({"cell.part.grasp_points", "the part has no grasp points; add at least one"});
+  if (!cell.camera.intrinsics.isValid())
+    issues.push_back({"cell.camera.intrinsics", "are not valid (width, height, fx, fy > 0)"});
+  return issues;
+}
+
+}  // namespace pdk::pipeline
