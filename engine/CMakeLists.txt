@@ -38,6 +38,15 @@ target_link_libraries(pdk_engine
   PRIVATE libzip::zip OpenSSL::Crypto ${CMAKE_DL_LIBS})
 target_compile_options(pdk_engine PRIVATE -Wall -Wextra)
 
+# Unit tests live next to the module they test: engine/<module>/test/*_test.cpp.
 if(PDK_BUILD_TESTS)
-  add_subdirectory(test)
+  include(GoogleTest)
+  function(pdk_engine_test name)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE pdk_engine GTest::gtest_main GTest::gmock)
+    target_compile_definitions(${name} PRIVATE PDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endfunction()
+
+  pdk_engine_test(test_params params/test/params_test.cpp)
 endif()
