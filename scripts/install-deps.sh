@@ -7,7 +7,7 @@ packages=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config git
   # engine
-  libeigen3-dev nlohmann-json3-dev libzip-dev zipcmp zipmerge ziptool libssl-dev
+  libeigen3-dev nlohmann-json3-dev libcli11-dev libzip-dev zipcmp zipmerge ziptool libssl-dev
   # virtual cell, localization, planning
   libassimp-dev libbullet-dev libembree-dev libfcl-dev liboctomap-dev liburdfdom-dev
   liborocos-kdl-dev libompl-dev libopencv-dev libopencv-contrib-dev libpcl-dev libpng-dev
