@@ -49,4 +49,7 @@ if(PDK_BUILD_TESTS)
   endfunction()
 
   pdk_engine_test(test_params params/test/params_test.cpp)
+  pdk_engine_test(test_cell cell/test/cell_json_test.cpp)
+  pdk_engine_test(test_pipeline pipeline/test/runner_test.cpp)
+  target_compile_definitions(test_pipeline PRIVATE PDK_STATIC_PLUGIN)
 endif()

@@ -540,6 +540,12 @@ RunReport PipelineRunner::run(int maxCycles) {
       run.endReason = "the bin is empty";
       break;
     }
+    if (report.outcome == CycleOutcome::NoGrasp && report.graspsConsidered == 0) {
+      // Every part found failed before: another cycle would see the same pile.
+      run.endReason = "no pickable part left: " + std::to_string(report.posesFound) +
+                      " part(s) remain, all failed earlier in this run";
+      break;
+    }
     if (report.outcome == CycleOutcome::Aborted) {
       run.endReason = "aborted: " + report.message;
       break;

@@ -1,0 +1,177 @@
+#pragma once
+// Small deterministic services for pipeline tests: a "bin" of N parts shared through a
+// TestWorld, with switches to make each stage fail. Statically linked (PDK_STATIC_PLUGIN).
+
+#include <atomic>
+#include <chrono>
+#include <set>
+#include <thread>
+
+#include "engine/params/schema.hpp"
+#include "engine/services/services.hpp"
+
+namespace pdk::pipeline::test {
+
+/// What the test services share; each test resets it.
+struct TestWorld {
+  std::set<std::int64_t> partsInBin;
+  std::set<std::int64_t> unplannable;  ///< planner fails for grasps on these parts
+  std::set<std::int64_t> ungrippable;  ///< gripper reports LostPart for these parts
+  std::optional<std::int64_t> held;
+  std::optional<std::int64_t> candidate;  ///< part of the last planned pick
+  bool robotFault = false;
+  std::atomic<int> executions{0};
+  std::chrono::milliseconds motionWallTime{0};  ///< real time a motion takes (for stop tests)
+
+  static TestWorld& get() {
+    static TestWorld world;
+    return world;
+  }
+  void reset(int parts) {
+    partsInBin.clear();
+    for (int i = 0; i < parts; ++i) partsInBin.insert(i);
+    unplannable.clear();
+    ungrippable.clear();
+    held.reset();
+    candidate.reset();
+    robotFault = false;
+    executions = 0;
+    motionWallTime = std::chrono::milliseconds(0);
+  }
+};
+
+class TestCapture : public Capture3D {
+ public:
+  static params::Schema schema() { return {params::real("exposure").withUnit("s").range(0, 5).defaults(0.5)}; }
+  Status configure(const nlohmann::json& p, const ServiceContext&) override {
+    exposure_ = p.at("exposure").get<double>();
+    return {};
+  }
+  Result<Frame> capture3D(std::stop_token) override {
+    Frame f;
+    f.acquisitionSeconds = exposure_;
+    GroundTruth gt;
+    for (auto id : TestWorld::get().partsInBin) {
+      ObjectPose o;
+      o.id = id;
+      o.pose.translation() = Eigen::Vector3d(0.1 * static_cast<double>(id), 0, 0.5);
+      gt.objects.push_back(o);
+      f.cloud.points.emplace_back(0.1f * static_cast<float>(id), 0.f, 1.f);
+    }
+    f.cloud.width = f.cloud.points.size();
+    f.cloud.height = 1;
+    f.groundTruth = gt;
+    return f;
+  }
+
+ private:
+  double exposure_ = 0;
+};
+
+class TestLocalization : public Localization {
+ public:
+  static params::Schema schema() { return {}; }
+  Status configure(const nlohmann::json&, const ServiceContext&) override { return {}; }
+  Result<std::vector<ObjectPose>> localize(const Frame& frame, std::stop_token) override {
+    return frame.groundTruth->objects;
+  }
+};
+
+class TestGrasping : public Grasping {
+ public:
+  static params::Schema schema() { return {}; }
+  Status configure(const nlohmann::json&, const ServiceContext&) override { return {}; }
+  Result<std::vector<Grasp>> computeGrasps(const GraspRequest& request, std::stop_token) override {
+    std::vector<Grasp> grasps;
+    for (const auto& o : request.objects) {
+      if (request.avoidObjectIds.contains(o.id)) continue;
+      Grasp g;
+      g.objectId = o.id;
+      g.tcpPose = o.pose;
+      g.score = 1.0 / (1.0 + static_cast<double>(o.id));
+      grasps.push_back(g);
+    }
+    return grasps;
+  }
+};
+
+class TestPlanner : public PathPlanning {
+ public:
+  static params::Schema schema() { return {}; }
+  Status configure(const nlohmann::json&, const ServiceContext&) override { return {}; }
+  Result<JointTrajectory> plan(const MotionRequest& request, std::stop_token) override {
+    auto& world = TestWorld::get();
+    if (request.targetObjectId && world.unplannable.contains(*request.targetObjectId))
+      return fail(ErrorCode::Unreachable, "test: part is out of reach");
+    world.candidate = request.targetObjectId;
+    JointTrajectory t;
+    t.points.push_back({request.start, {}, 0.0});
+    auto goal = request.start;
+    if (auto* joints = std::get_if<std::vector<double>>(&request.goal)) goal = *joints;
+    else goal[0] = std::get<Pose>(request.goal).translation().x();
+    t.points.push_back({goal, {}, 1.0});
+    return t;
+  }
+};
+
+class TestRobot : public RobotControl {
+ public:
+  static params::Schema schema() { return {}; }
+  Status configure(const nlohmann::json&, const ServiceContext& c) override {
+    q_ = {0, 0, 0};
+    (void)c;
+    return {};
+  }
+  Result<JointState> jointState() override { return JointState{q_, {}}; }
+  Result<ExecutionResult> execute(const JointTrajectory& t, std::stop_token stop) override {
+    auto& world = TestWorld::get();
+    ++world.executions;
+    const auto end = std::chrono::steady_clock::now() + world.motionWallTime;
+    while (std::chrono::steady_clock::now() < end) {
+      if (stop.stop_requested() || halted_) return fail(ErrorCode::Aborted, "test: motion halted");
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    if (world.robotFault) return fail(ErrorCode::HardwareFault, "test: controller fault");
+    q_ = t.points.back().positions;
+    return ExecutionResult{t.duration() * 100.0 / speed_, JointState{q_, {}}};
+  }
+  void halt() override { halted_ = true; }
+  Status setSpeedOverride(double percent) override {
+    speed_ = percent;
+    return {};
+  }
+
+ private:
+  std::vector<double> q_;
+  double speed_ = 100;
+  std::atomic<bool> halted_{false};
+};
+
+class TestGripper : public GripperControl {
+ public:
+  static params::Schema schema() { return {}; }
+  Status configure(const nlohmann::json&, const ServiceContext&) override { return {}; }
+  Result<ToolResult> command(const ToolCommand& command, std::stop_token) override {
+    auto& world = TestWorld::get();
+    if (command.action == ToolAction::Grip) {
+      const auto id = *world.candidate;
+      if (world.ungrippable.contains(id)) return fail(ErrorCode::LostPart, "test: no vacuum");
+      world.held = id;
+      world.partsInBin.erase(id);
+    } else {
+      world.held.reset();
+    }
+    ToolResult r;
+    r.state.holding = world.held.has_value();
+    r.durationSeconds = 0.25;
+    return r;
+  }
+  Result<ToolState> state() override {
+    ToolState s;
+    s.holding = TestWorld::get().held.has_value();
+    return s;
+  }
+  void halt() override {}
+};
+
+}  // namespace pdk::pipeline::test
