@@ -28,6 +28,8 @@ function(pdk_add_plugin name)
     PREFIX "lib"
     LIBRARY_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIR})
   if(NOT ARG_NO_INSTALL AND DEFINED PDK_PLUGIN_INSTALL_DIR)
+    # Installed in <libdir>/pickingdk/plugins, a plugin finds the SDK libraries two folders up.
+    set_target_properties(${name} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
     install(TARGETS ${name} LIBRARY DESTINATION ${PDK_PLUGIN_INSTALL_DIR})
   endif()
 endfunction()

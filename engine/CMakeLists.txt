@@ -21,6 +21,13 @@ add_library(pdk_engine SHARED
   pipeline/events.cpp
   pipeline/reports.cpp
   pipeline/runner.cpp
+  archive/sha256.cpp
+  archive/manifest.cpp
+  archive/entry_rules.cpp
+  archive/requirements.cpp
+  archive/archive_scan.cpp
+  archive/archive_reader.cpp
+  archive/archive_writer.cpp
 )
 add_library(PickingDK::engine ALIAS pdk_engine)
 set_target_properties(pdk_engine PROPERTIES
@@ -38,6 +45,17 @@ target_link_libraries(pdk_engine
   PRIVATE libzip::zip OpenSSL::Crypto ${CMAKE_DL_LIBS})
 target_compile_options(pdk_engine PRIVATE -Wall -Wextra)
 
+# Robot model: URDF parsing (urdfdom) and inverse kinematics (orocos KDL), both private.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom console_bridge)
+find_package(orocos_kdl REQUIRED)
+target_sources(pdk_engine PRIVATE
+  robot/robot_model.cpp
+  robot/inverse_kinematics.cpp
+  robot/urdf_loader.cpp)
+target_include_directories(pdk_engine PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(pdk_engine PRIVATE PkgConfig::URDFDOM ${orocos_kdl_LIBRARIES})
+
 # Unit tests live next to the module they test: engine/<module>/test/*_test.cpp.
 if(PDK_BUILD_TESTS)
   include(GoogleTest)
@@ -49,7 +67,29 @@ if(PDK_BUILD_TESTS)
   endfunction()
 
   pdk_engine_test(test_params params/test/params_test.cpp)
+  pdk_engine_test(test_archive archive/test/archive_test.cpp)
+  target_link_libraries(test_archive PRIVATE libzip::zip)
+  target_compile_definitions(test_archive PRIVATE PDK_STATIC_PLUGIN)
   pdk_engine_test(test_cell cell/test/cell_json_test.cpp)
   pdk_engine_test(test_pipeline pipeline/test/runner_test.cpp)
   target_compile_definitions(test_pipeline PRIVATE PDK_STATIC_PLUGIN)
+
+  # The loader against real libraries built by tests/plugins; test_services_extra is compiled
+  # into the test a second time as a statically linked plugin.
+  set(pdk_static_test_plugin ${PROJECT_SOURCE_DIR}/tests/plugins/good2/extra_services.cpp)
+  pdk_engine_test(test_plugin_registry plugin/test/registry_test.cpp ${pdk_static_test_plugin})
+  set_source_files_properties(${pdk_static_test_plugin}
+    PROPERTIES COMPILE_DEFINITIONS PDK_STATIC_PLUGIN)
+  target_compile_definitions(test_plugin_registry PRIVATE
+    PDK_TEST_PLUGIN_GOOD_DIR="${CMAKE_BINARY_DIR}/test_plugins/good"
+    PDK_TEST_PLUGIN_BROKEN_DIR="${CMAKE_BINARY_DIR}/test_plugins/broken")
+  add_dependencies(test_plugin_registry pdk_test_plugins)
+
+  # Robot model tests; assimp only to check that the test meshes are valid files.
+  find_package(assimp REQUIRED)
+  pdk_engine_test(test_robot_model robot/test/robot_model_test.cpp robot/test/ik_test.cpp)
+  target_link_libraries(test_robot_model PRIVATE assimp::assimp)
 endif()
+
+# pdk_io: clouds, images, recorded frames and datasets (PCL and OpenCV kept private there).
+add_subdirectory(io)

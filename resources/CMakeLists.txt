@@ -1,1 +1,21 @@
-# resources
+# Bundled cells, packed into pipeline archives by the build (archives are not committed).
+file(GLOB_RECURSE demo_cell_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cells/demo/*)
+set(PDK_DEMO_ARCHIVE ${CMAKE_BINARY_DIR}/resources/cells/demo.pdk CACHE INTERNAL "The demo cell archive")
+# The manifest records the versions of the plugins the demo pipeline uses, so they build first.
+set(demo_plugins)
+foreach(plugin pdk_capture_virtual pdk_localization_virtual pdk_grasping_virtual
+               pdk_planning_interpolation pdk_robot_virtual pdk_gripper_virtual)
+  if(TARGET ${plugin})
+    list(APPEND demo_plugins ${plugin})
+  endif()
+endforeach()
+add_custom_command(
+  OUTPUT ${PDK_DEMO_ARCHIVE}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/resources/cells
+  COMMAND pdk --quiet --plugin-dir ${PDK_BUILD_PLUGIN_DIR} pack ${CMAKE_CURRENT_SOURCE_DIR}/cells/demo
+          -o ${PDK_DEMO_ARCHIVE}
+  DEPENDS pdk ${demo_plugins} ${demo_cell_files}
+  COMMENT "Packing the demo cell into resources/cells/demo.pdk"
+  VERBATIM)
+add_custom_target(pdk_demo_archive ALL DEPENDS ${PDK_DEMO_ARCHIVE})
+install(FILES ${PDK_DEMO_ARCHIVE} DESTINATION ${CMAKE_INSTALL_DATADIR}/pickingdk/cells COMPONENT data)

@@ -1,1 +1,5 @@
 # tests
+add_subdirectory(plugins)
+add_subdirectory(sdk)
+add_subdirectory(cli)
+add_subdirectory(dataset)

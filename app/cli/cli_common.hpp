@@ -45,5 +45,10 @@ inline void orThrow(Status status) {
 using CommandAdder = void (*)(CLI::App& app, CommonOptions& options);
 
 void addPluginsCommand(CLI::App& app, CommonOptions& options);
+void addValidateCommand(CLI::App& app, CommonOptions& options);
+void addPackCommand(CLI::App& app, CommonOptions& options);
+void addUnpackCommand(CLI::App& app, CommonOptions& options);
+void addRunCommand(CLI::App& app, CommonOptions& options);
+void addDatasetCommand(CLI::App& app, CommonOptions& options);
 
 }  // namespace pdk::cli

@@ -9,13 +9,16 @@ int main(int argc, char** argv) {
   using namespace pdk::cli;
   CLI::App app{"PickingDK " PDK_VERSION_STRING ": bin-picking pipelines, headless", "pdk"};
   app.require_subcommand(1);
+  app.fallthrough();  // global options such as --plugin-dir may also follow the sub-command
   app.set_version_flag("--version", PDK_VERSION_STRING);
   CommonOptions options;
   app.add_option("--plugin-dir", options.pluginDirs,
                  "Load plugins from this folder instead of the default ones (repeatable)");
   app.add_flag("-q,--quiet", options.quiet, "Print only results and errors");
 
-  for (CommandAdder add : {&addPluginsCommand}) add(app, options);
+  for (CommandAdder add : {&addPluginsCommand, &addValidateCommand, &addPackCommand,
+                           &addUnpackCommand, &addRunCommand, &addDatasetCommand})
+    add(app, options);
 
   try {
     app.parse(argc, argv);

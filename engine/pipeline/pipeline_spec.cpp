@@ -9,9 +9,11 @@ using json_io::Reader;
 
 std::vector<ActionStep> standardSteps() {
   return {{"home", StepTarget::Home, MotionType::Free, StepTool::None},
-          {"pre-pick", StepTarget::PrePick, MotionType::Free, StepTool::None},
+          {"above-pick", StepTarget::AbovePick, MotionType::Free, StepTool::None},
+          {"pre-pick", StepTarget::PrePick, MotionType::Linear, StepTool::None},
           {"pick", StepTarget::Pick, MotionType::Linear, StepTool::Grip},
           {"post-pick", StepTarget::PostPick, MotionType::Linear, StepTool::None},
+          {"lift", StepTarget::AbovePick, MotionType::Linear, StepTool::None},
           {"drop", StepTarget::Drop, MotionType::Free, StepTool::Release},
           {"home", StepTarget::Home, MotionType::Free, StepTool::None}};
 }
@@ -19,6 +21,7 @@ std::vector<ActionStep> standardSteps() {
 std::string_view toString(StepTarget target) {
   switch (target) {
     case StepTarget::Home: return "home";
+    case StepTarget::AbovePick: return "above_pick";
     case StepTarget::PrePick: return "pre_pick";
     case StepTarget::Pick: return "pick";
     case StepTarget::PostPick: return "post_pick";
@@ -93,7 +96,7 @@ Result<PipelineSpec> pipelineFromJson(const Json& json) {
   if (steps.isNull()) {
     spec.steps = standardSteps();
   } else {
-    constexpr std::array targets{StepTarget::Home, StepTarget::PrePick, StepTarget::Pick,
+    constexpr std::array targets{StepTarget::Home, StepTarget::AbovePick, StepTarget::PrePick, StepTarget::Pick,
                                  StepTarget::PostPick, StepTarget::Drop};
     constexpr std::array tools{StepTool::None, StepTool::Grip, StepTool::Release};
     constexpr std::array motions{MotionType::Free, MotionType::Linear};
@@ -112,6 +115,7 @@ Result<PipelineSpec> pipelineFromJson(const Json& json) {
   spec.cycle.maxConsecutiveFailures = cycle.optional("max_consecutive_failures").integer(3);
   spec.cycle.speedOverride = cycle.optional("speed_override").number(100);
   spec.cycle.planningBudgetMs = cycle.optional("planning_budget_ms").integer(2000);
+  spec.cycle.binClearance = cycle.optional("bin_clearance").number(0.15);
   spec.cycle.seed = static_cast<std::uint64_t>(cycle.optional("seed").integer(1));
 
   if (auto status = root.status(); !status) return std::unexpected(status.error());
@@ -137,6 +141,7 @@ Json toJson(const PipelineSpec& spec) {
                 {"max_consecutive_failures", spec.cycle.maxConsecutiveFailures},
                 {"speed_override", spec.cycle.speedOverride},
                 {"planning_budget_ms", spec.cycle.planningBudgetMs},
+                {"bin_clearance", spec.cycle.binClearance},
                 {"seed", spec.cycle.seed}}}};
 }
 

@@ -25,8 +25,9 @@ struct ServiceBinding {
 
 /// Where an action step moves the robot.
 enum class StepTarget {
-  Home,      ///< the cell's home joints
-  PrePick,   ///< the chosen grasp backed off along its approach axis
+  Home,       ///< the cell's home joints
+  AbovePick,  ///< straight above the pre-pick pose, clear of the bin's rim
+  PrePick,    ///< the chosen grasp backed off along its approach axis
   Pick,      ///< the chosen grasp
   PostPick,  ///< back to the pre-pick pose, carrying the part
   Drop       ///< the cell's drop joints
@@ -49,6 +50,7 @@ struct CycleSettings {
   int maxConsecutiveFailures = 3;   ///< failed cycles in a row before the run faults
   double speedOverride = 100;       ///< percent of the robot's limits
   int planningBudgetMs = 2000;      ///< per motion
+  double binClearance = 0.15;       ///< m above the bin's rim for the above-pick pose
   std::uint64_t seed = 1;           ///< for every random choice of virtual services
 };
 
@@ -60,7 +62,8 @@ struct PipelineSpec {
   CycleSettings cycle;
 };
 
-/// The standard cycle: home, pre-pick, pick (grip), post-pick, drop (release), home.
+/// The standard cycle: home, above-pick, pre-pick, pick (grip), post-pick, above-pick (lift out
+/// of the bin), drop (release), home.
 std::vector<ActionStep> standardSteps();
 
 std::string_view toString(StepTarget target);

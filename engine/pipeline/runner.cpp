@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "engine/pipeline/validation.hpp"
+#include "engine/robot/urdf_loader.hpp"
 
 namespace pdk::pipeline {
 
@@ -28,6 +29,15 @@ PointCloud toWorld(const Frame& frame) {
 
 Pose prePickPose(const Grasp& grasp) {
   return grasp.tcpPose * Eigen::Translation3d(0, 0, -grasp.approachDistance);
+}
+
+/// The pre-pick pose raised along the bin's vertical until the TCP is `clearance` above the rim.
+Pose abovePickPose(const Grasp& grasp, const cell::Bin& bin, double clearance) {
+  Pose pose = prePickPose(grasp);
+  Eigen::Vector3d inBin = bin.pose.inverse() * pose.translation();
+  inBin.z() = std::max(inBin.z(), bin.innerSize.z() + clearance);
+  pose.translation() = bin.pose * inBin;
+  return pose;
 }
 
 }  // namespace
@@ -104,6 +114,13 @@ Status PipelineRunner::load(const cell::Cell& cell, const PipelineSpec& spec,
   context_.simulation = simulation_;
   context_.seed = spec.cycle.seed;
   context_.log = [this](LogLevel level, const std::string& message) { log(level, message); };
+  if (!cell_.robot.urdf.empty()) {
+    auto model = robot::loadRobotModel(cell_, dataDir);
+    if (!model)
+      return fail(model.error().code, "loading the robot model from '" + cell_.robot.urdf +
+                                          "' failed: " + model.error().message);
+    context_.robot = *model;
+  }
 
   // One instance per binding, except that one camera implementation bound to both capture
   // services is one device and gets one instance.
@@ -303,7 +320,8 @@ Result<std::vector<PipelineRunner::PlannedStep>> PipelineRunner::planSequence(
     MotionRequest request;
     request.start = from;
     request.type = step.motion;
-    request.speedScale = spec_.cycle.speedOverride / 100.0;
+    // The speed override is the controller's (set at connect), as on a teach pendant: plans use
+    // the robot's full limits and the controller slows them down.
     request.budget = std::chrono::milliseconds(spec_.cycle.planningBudgetMs);
     request.targetObjectId = grasp.objectId;
     request.sceneCloud = carrying ? nullptr : sceneCloud;
@@ -311,6 +329,9 @@ Result<std::vector<PipelineRunner::PlannedStep>> PipelineRunner::planSequence(
     switch (step.target) {
       case StepTarget::Home: request.goal = cell_.homeJoints; break;
       case StepTarget::Drop: request.goal = cell_.dropJoints; break;
+      case StepTarget::AbovePick:
+        request.goal = abovePickPose(grasp, cell_.bin, spec_.cycle.binClearance);
+        break;
       case StepTarget::PrePick: request.goal = prePickPose(grasp); break;
       case StepTarget::Pick: request.goal = grasp.tcpPose; break;
       case StepTarget::PostPick: request.goal = prePickPose(grasp); break;
@@ -523,7 +544,7 @@ CycleReport PipelineRunner::runCycle() {
   return ctx.report;
 }
 
-RunReport PipelineRunner::run(int maxCycles) {
+RunReport PipelineRunner::run(int maxCycles, const std::function<void(const CycleReport&)>& onCycle) {
   RunReport run;
   stopRequested_ = false;
   while (maxCycles <= 0 || static_cast<int>(run.cycles.size()) < maxCycles) {
@@ -532,6 +553,7 @@ RunReport PipelineRunner::run(int maxCycles) {
       break;
     }
     auto report = runCycle();
+    if (onCycle) onCycle(report);
     run.cycles.push_back(report);
     if (report.outcome == CycleOutcome::Picked) ++run.picks;
     if (report.outcome == CycleOutcome::NoGrasp || report.outcome == CycleOutcome::PickFailed) ++run.failedCycles;

@@ -43,8 +43,9 @@ class PipelineRunner {
 
   /// Runs one cycle (the monitor's Step).
   CycleReport runCycle();
-  /// Runs cycles until `maxCycles` (0: until the bin is empty), a stop, or a fault.
-  RunReport run(int maxCycles);
+  /// Runs cycles until `maxCycles` (0: until the bin is empty), a stop, or a fault;
+  /// `onCycle` (optional) sees each cycle's report as soon as it ends.
+  RunReport run(int maxCycles, const std::function<void(const CycleReport&)>& onCycle = {});
 
   /// Pauses at the next step boundary.
   void pause();

@@ -78,6 +78,7 @@ std::vector<params::Issue> validatePipeline(const PipelineSpec& spec,
   if (c.speedOverride < 1 || c.speedOverride > 100)
     issues.push_back({"cycle.speed_override", "must be between 1 and 100 %"});
   if (c.planningBudgetMs < 1) issues.push_back({"cycle.planning_budget_ms", "must be at least 1 ms"});
+  if (c.binClearance < 0) issues.push_back({"cycle.bin_clearance", "must not be negative"});
 
   checkSteps(spec, cell, issues);
   if (!cell.homeJoints.empty() && !cell.dropJoints.empty() &&

@@ -111,8 +111,8 @@ Status Registry::registerFrom(const pdk_plugin_info* info, const std::string& li
   for (std::size_t i = 0; i < registrar.pending().size(); ++i) {
     const auto& impl = registrar.pending()[i];
     if (impl.name.empty())
-      return fail(ErrorCode::PluginError, "plugin '" + std::string(info->name) +
-                                              "' registered an implementation without a name");
+      return fail(ErrorCode::PluginError, "plugin '" + std::string(info->name) + "' (" + where +
+                                              ") registered an implementation without a name");
     const auto existing = implementations_.find({impl.service, impl.name});
     if (existing != implementations_.end()) {
       return fail(ErrorCode::DuplicateName,
@@ -123,9 +123,9 @@ Status Registry::registerFrom(const pdk_plugin_info* info, const std::string& li
     for (std::size_t j = 0; j < i; ++j) {
       const auto& other = registrar.pending()[j];
       if (other.service == impl.service && other.name == impl.name)
-        return fail(ErrorCode::DuplicateName, "plugin '" + std::string(info->name) +
-                                                  "' registers " + implementationKey(impl) +
-                                                  " twice");
+        return fail(ErrorCode::DuplicateName, "plugin '" + std::string(info->name) + "' (" +
+                                                  where + ") registers " +
+                                                  implementationKey(impl) + " twice");
     }
   }
   for (const auto& p : plugins_) {

@@ -63,6 +63,7 @@ params::Schema GraspPointGrasping::schema() {
 Status GraspPointGrasping::configure(const nlohmann::json& p, const ServiceContext& context) {
   if (!context.cell) return fail(ErrorCode::InvalidInput, "VirtualGrasping needs the cell (grasp points, tool, bin)");
   cell_ = *context.cell;
+  log_ = context.log;
   if (cell_.part.graspPoints.empty())
     return fail(ErrorCode::InvalidInput, "the part has no grasp points; add them in the wizard's grasp step");
   strategy_ = strategyFrom(p.at("strategy").get<std::string>());
@@ -154,6 +155,8 @@ Result<std::vector<Grasp>> GraspPointGrasping::computeGrasps(const GraspRequest&
     }
   }
   std::stable_sort(grasps.begin(), grasps.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
+  if (log_)
+    for (const auto& why : rejections_) log_(LogLevel::Debug, "grasp rejected: " + why);
   return grasps;
 }
 

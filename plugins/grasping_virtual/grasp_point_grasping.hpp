@@ -43,6 +43,7 @@ class GraspPointGrasping : public Grasping {
   std::size_t maxPathPoints_ = 20;
   double contactDepth_ = 0.01;
   std::vector<std::string> rejections_;
+  std::function<void(LogLevel, const std::string&)> log_;
 };
 
 }  // namespace pdk::plugins

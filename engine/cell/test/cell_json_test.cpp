@@ -68,7 +68,7 @@ TEST(PipelineJson, RoundTripAndErrors) {
   j = pipeline::toJson(spec);
   j["steps"][1]["target"] = "nowhere";
   EXPECT_EQ(pipeline::pipelineFromJson(j).error().message,
-            "steps[1].target: 'nowhere' is not one of: home, pre_pick, pick, post_pick, drop");
+            "steps[1].target: 'nowhere' is not one of: home, above_pick, pre_pick, pick, post_pick, drop");
 }
 
 }  // namespace

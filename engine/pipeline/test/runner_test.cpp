@@ -105,7 +105,7 @@ TEST_F(RunnerTest, BadParameterHasItsDottedPath) {
 
 TEST_F(RunnerTest, InconsistentStepsAndCellAreReported) {
   auto spec = makeSpec();
-  spec.steps.erase(spec.steps.begin() + 2);  // no pick step, so no grip
+  spec.steps.erase(spec.steps.begin() + 3);  // no pick step, so no grip
   auto cell = makeCell();
   cell.dropJoints.clear();
   cell.part.graspPoints.clear();
@@ -139,16 +139,16 @@ TEST_F(RunnerTest, RunEmptiesTheBinAndEmitsEveryStage) {
   ASSERT_EQ(report.cycles.size(), 4u);
   EXPECT_EQ(report.cycles[0].pickedObject, 0);
   EXPECT_EQ(report.cycles[3].outcome, CycleOutcome::BinEmpty);
-  // Each pick: 6 motions of 1 s, tools 2 x 0.25 s, exposure 0.5 s, plus compute.
-  EXPECT_NEAR(report.cycles[0].motionSeconds, 6.0, 1e-9);
+  // Each pick: 8 motions of 1 s, tools 2 x 0.25 s, exposure 0.5 s, plus compute.
+  EXPECT_NEAR(report.cycles[0].motionSeconds, 8.0, 1e-9);
   EXPECT_NEAR(report.cycles[0].toolSeconds, 0.5, 1e-9);
-  EXPECT_GE(report.cycles[0].cycleSeconds(), 7.0);
+  EXPECT_GE(report.cycles[0].cycleSeconds(), 9.0);
   EXPECT_EQ(recorder.count(EventType::CycleStarted), 4);
   EXPECT_EQ(recorder.count(EventType::FrameCaptured), 4);
   EXPECT_EQ(recorder.count(EventType::PosesFound), 4);
   EXPECT_EQ(recorder.count(EventType::GraspChosen), 3);
-  EXPECT_EQ(recorder.count(EventType::TrajectoryPlanned), 18);
-  EXPECT_EQ(recorder.count(EventType::StepExecuted), 18);
+  EXPECT_EQ(recorder.count(EventType::TrajectoryPlanned), 24);
+  EXPECT_EQ(recorder.count(EventType::StepExecuted), 24);
   EXPECT_EQ(recorder.count(EventType::CycleFinished), 4);
   EXPECT_EQ(recorder.count(EventType::Fault), 0);
   EXPECT_EQ(runner.state(), CycleState::Idle);
@@ -160,7 +160,7 @@ TEST_F(RunnerTest, SpeedOverrideStretchesMotion) {
   spec.cycle.speedOverride = 50;
   ASSERT_TRUE(runner.load(makeCell(), spec, "."));
   const auto report = runner.runCycle();
-  EXPECT_NEAR(report.motionSeconds, 12.0, 1e-9);
+  EXPECT_NEAR(report.motionSeconds, 16.0, 1e-9);
 }
 
 TEST_F(RunnerTest, UnplannableGraspFallsBackToTheNextOne) {
@@ -263,7 +263,7 @@ TEST_F(RunnerTest, PauseHoldsAtTheNextStepAndResumeGoesOn) {
   EXPECT_LE(heldAt, 2);
   runner.resume();
   EXPECT_EQ(running.get().outcome, CycleOutcome::Picked);
-  EXPECT_EQ(TestWorld::get().executions, 6);
+  EXPECT_EQ(TestWorld::get().executions, 8);
 }
 
 TEST_F(RunnerTest, CycleStopEndsTheRunAfterTheCurrentCycle) {

@@ -1,0 +1,138 @@
+// `pdk run ARCHIVE [--cycles N] [--report FILE] [--record DIR]`: runs an archive headless.
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "app/cli/cli_common.hpp"
+#include "engine/archive/archive.hpp"
+#include "engine/io/run_recorder.hpp"
+#include "engine/pipeline/runner.hpp"
+
+namespace pdk::cli {
+
+namespace {
+
+struct RunOptions {
+  std::string archive;
+  int cycles = 0;
+  std::string report;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> speed;
+  bool verbose = false;
+  std::string record;  ///< --record DIR: frames and events for offline replay
+};
+
+std::string fixed(double v, int digits = 2) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
+  return buffer;
+}
+
+void printCycle(const pipeline::CycleReport& r) {
+  std::cout << "cycle " << r.cycle << ": " << pipeline::toString(r.outcome);
+  if (r.outcome == pipeline::CycleOutcome::Picked) std::cout << " part " << r.pickedObject;
+  std::cout << " | cycle time " << fixed(r.cycleSeconds()) << " s (cell clock)"
+            << " | compute " << fixed(r.compute.total(), 3) << " s (capture "
+            << fixed(r.compute.capture, 3) << ", localization " << fixed(r.compute.localization, 3)
+            << ", grasping " << fixed(r.compute.grasping, 3) << ", planning "
+            << fixed(r.compute.planning, 3) << ") | " << r.posesFound << " poses";
+  if (r.outcome != pipeline::CycleOutcome::Picked && !r.message.empty()) std::cout << " | " << r.message;
+  std::cout << std::endl;  // a line per cycle as it ends, also when piped to a log
+}
+
+void printSummary(const pipeline::RunReport& run) {
+  const double cycleTime = run.totalCycleSeconds();
+  std::cout << "summary: " << run.picks << " picked, " << run.failedCycles << " failed cycles, "
+            << run.cycles.size() << " cycles, " << (run.binEmpty ? "bin empty" : "bin not empty")
+            << "\n         cell time " << fixed(cycleTime) << " s";
+  if (run.picks > 0)
+    std::cout << " (" << fixed(cycleTime / run.picks) << " s per pick, "
+              << fixed(3600.0 * run.picks / cycleTime, 0) << " picks/h)";
+  std::cout << ", compute " << fixed(run.totalComputeSeconds(), 2) << " s\n"
+            << "         ended: " << run.endReason << "\n";
+}
+
+/// Writes the report next to its destination, then renames: a reader never sees half a file.
+void writeReport(const std::string& path, const nlohmann::json& report) {
+  const std::string temp = path + ".tmp";
+  {
+    std::ofstream out(temp);
+    if (!out) throw CommandError{{ErrorCode::NotFound, "cannot write the report '" + path + "'"}};
+    out << report.dump(2) << "\n";
+    if (!out) throw CommandError{{ErrorCode::Internal, "writing the report '" + path + "' failed"}};
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::filesystem::remove(temp, ec);
+    throw CommandError{{ErrorCode::Internal, "cannot move the report into place at '" + path + "'"}};
+  }
+}
+
+void run(const RunOptions& o, const CommonOptions& common) {
+  auto registry = loadPlugins(common);
+  auto loaded = orThrow(archive::openArchive(o.archive));
+  auto spec = loaded.pipeline;
+  if (o.seed) spec.cycle.seed = *o.seed;
+  if (o.speed) spec.cycle.speedOverride = *o.speed;
+
+  pipeline::PipelineRunner runner(registry);
+  runner.addObserver([&](const pipeline::Event& e) {
+    if (e.type == pipeline::EventType::Fault) std::cout << "  fault: " << e.message << "\n";
+    else if (o.verbose && e.type == pipeline::EventType::Log) std::cout << "  " << e.message << "\n";
+  });
+  std::shared_ptr<io::RunRecorder> recorder;
+  if (!o.record.empty()) {
+    recorder = orThrow(io::RunRecorder::open(o.record));
+    runner.addObserver(recorder->observer());
+  }
+  orThrow(runner.load(loaded.cell, spec, loaded.dataDir));
+  orThrow(runner.connect());
+  if (!common.quiet)
+    std::cout << "running '" << spec.name << "' in cell '" << loaded.cell.name << "' (seed "
+              << spec.cycle.seed << ", " << (o.cycles == 0 ? std::string("until the bin is empty")
+                                                           : std::to_string(o.cycles) + " cycles")
+              << ")\n";
+
+  const auto report = runner.run(o.cycles, [](const pipeline::CycleReport& c) { printCycle(c); });
+  printSummary(report);
+  runner.disconnect();
+  if (recorder) {
+    recorder->flush();
+    if (!common.quiet)
+      std::cout << "recorded " << recorder->framesRecorded() << " frames and "
+                << recorder->eventsRecorded() << " events into " << o.record << "\n";
+    if (auto error = recorder->error())
+      std::cerr << "pdk: warning: the recording is incomplete: " << error->describe() << "\n";
+  }
+
+  if (!o.report.empty()) {
+    auto json = pipeline::toJson(report);
+    json["archive"] = o.archive;
+    json["seed"] = spec.cycle.seed;
+    writeReport(o.report, json);
+  }
+  if (runner.state() == pipeline::CycleState::Faulted)
+    throw CommandError{{ErrorCode::HardwareFault, "the run faulted: " + report.endReason}};
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& app, CommonOptions& common) {
+  auto* cmd = app.add_subcommand("run", "Run a pipeline archive headless");
+  auto o = std::make_shared<RunOptions>();
+  cmd->add_option("archive", o->archive, "Pipeline archive (.pdk)")->required();
+  cmd->add_option("--cycles", o->cycles, "Cycles to run; 0 runs until the bin is empty")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--report", o->report, "Write the run's figures as JSON to this file");
+  cmd->add_option("--seed", o->seed, "Override the pipeline's seed");
+  cmd->add_option("--speed", o->speed, "Override the speed in percent (1..100)")->check(CLI::Range(1.0, 100.0));
+  cmd->add_flag("-v,--verbose", o->verbose, "Print the engine's log lines");
+  cmd->add_option("--record", o->record,
+                  "Record every frame (DIR/frames/) and event (DIR/events.jsonl) for offline replay "
+                  "with ReplayCapture");
+  cmd->callback([o, &common] { run(*o, common); });
+}
+
+}  // namespace pdk::cli
