@@ -1,6 +1,7 @@
 #include "plugins/grasping_virtual/grasp_point_grasping.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -77,54 +78,89 @@ Status GraspPointGrasping::configure(const nlohmann::json& p, const ServiceConte
   return {};
 }
 
-std::variant<Grasp, std::string> GraspPointGrasping::graspFor(const ObjectPose& object, int index,
-                                                              const PointCloud* worldCloud) const {
+std::variant<std::vector<Grasp>, std::string> GraspPointGrasping::graspsFor(
+    const ObjectPose& object, int index, const PointCloud* worldCloud) const {
   const auto& point = cell_.part.graspPoints[static_cast<std::size_t>(index)];
-  Pose tcp = object.pose * point.pose;
+  const Pose onPart = object.pose * point.pose;
+  const Eigen::Vector3d normal = onPart.linear().col(2);  // the approach the grasp point asks for
 
   // Tilt the approach towards the bin's downward axis, as far as the grasp point allows.
   const Eigen::Vector3d down = -cell_.bin.pose.linear().col(2);
-  const Eigen::Vector3d approach = tcp.linear().col(2);
-  const double tilt = std::acos(std::clamp(approach.dot(down), -1.0, 1.0));
+  Pose base = onPart;
+  const double tilt = std::acos(std::clamp(normal.dot(down), -1.0, 1.0));
   const double correction = std::min(tilt, point.tiltTolerance);
   if (correction > 1e-9) {
-    const Eigen::Vector3d axis = approach.cross(down);
-    if (axis.norm() > 1e-9) tcp.linear() = Eigen::AngleAxisd(correction, axis.normalized()) * tcp.linear();
+    const Eigen::Vector3d axis = normal.cross(down);
+    if (axis.norm() > 1e-9) base.linear() = Eigen::AngleAxisd(correction, axis.normalized()) * base.linear();
   }
-  const double residualTilt = tilt - correction;
-  if (residualTilt > maxApproachTilt_)
-    return "approach " + std::to_string(static_cast<int>(residualTilt / kDeg)) +
+  if (tilt - correction > maxApproachTilt_)
+    return "approach " + std::to_string(static_cast<int>((tilt - correction) / kDeg)) +
            " deg from the vertical exceeds the maximum";
 
-  // Turn about the approach so the TCP x axis follows the bin's x axis (a calm wrist), within
-  // the grasp point's rotation tolerance.
-  const Eigen::Vector3d z = tcp.linear().col(2);
-  Eigen::Vector3d preferred = cell_.bin.pose.linear().col(0);
-  preferred -= z * z.dot(preferred);
-  if (preferred.norm() > 1e-6 && point.rotationTolerance > 0) {
-    const double wanted = wrapPi(signedAngle(tcp.linear().col(0), preferred.normalized(), z));
-    const double turn = std::clamp(wanted, -point.rotationTolerance, point.rotationTolerance);
-    tcp.linear() = Eigen::AngleAxisd(turn, z) * tcp.linear();
-  }
+  // Variants the planner may need near the walls, best first: the tool leaned towards the bin
+  // centre (within the tilt tolerance) and the wrist turned (within the rotation tolerance).
+  Eigen::Vector3d towardCentre = cell_.bin.pose.translation() - base.translation();
+  towardCentre -= down * down.dot(towardCentre);
+  std::vector<Grasp> grasps;
+  std::string firstRejection;
+  const std::array leanAngles{0.0, 0.2, 0.4};
+  const std::array wristTurns{0.0, std::numbers::pi / 2, -std::numbers::pi / 2, std::numbers::pi};
+  for (std::size_t lean = 0; lean < leanAngles.size(); ++lean) {
+    Pose tcp = base;
+    if (leanAngles[lean] > 0) {
+      if (towardCentre.norm() < 1e-3) break;
+      // Leaning the approach away from the centre leans the tool body towards it.
+      const Eigen::Vector3d axis = tcp.linear().col(2).cross(-towardCentre.normalized());
+      if (axis.norm() < 1e-9) break;
+      tcp.linear() = Eigen::AngleAxisd(leanAngles[lean], axis.normalized()) * tcp.linear();
+    }
+    const Eigen::Vector3d approach = tcp.linear().col(2);
+    const double fromNormal = std::acos(std::clamp(approach.dot(normal), -1.0, 1.0));
+    const double fromVertical = std::acos(std::clamp(approach.dot(down), -1.0, 1.0));
+    if (lean > 0 && (fromNormal > point.tiltTolerance + 1e-9 || fromVertical > maxApproachTilt_)) continue;
 
-  Grasp grasp;
-  grasp.objectId = object.id;
-  grasp.graspPointIndex = index;
-  grasp.tcpPose = tcp;
-  grasp.partInTcp = tcp.inverse() * object.pose;
-  grasp.approachDistance = point.approachDistance;
+    if (auto clearance = checkBinClearance(cell_.bin, tool_, tcp, point.approachDistance, padding_);
+        !clearance.clear()) {
+      if (firstRejection.empty()) firstRejection = *clearance.collision;
+      continue;
+    }
+    if (worldCloud) {
+      const auto inPath = countPointsInToolPath(*worldCloud, tool_, tcp, point.approachDistance, contactDepth_);
+      if (inPath > maxPathPoints_) {
+        if (firstRejection.empty())
+          firstRejection = "the tool would plunge into a neighbouring part (" + std::to_string(inPath) +
+                           " scene points in its path)";
+        continue;
+      }
+    }
 
-  if (auto clearance = checkBinClearance(cell_.bin, tool_, tcp, point.approachDistance, padding_);
-      !clearance.clear())
-    return *clearance.collision;
-  if (worldCloud) {
-    const auto inPath = countPointsInToolPath(*worldCloud, tool_, tcp, point.approachDistance, contactDepth_);
-    if (inPath > maxPathPoints_)
-      return "the tool would plunge into a neighbouring part (" + std::to_string(inPath) +
-             " scene points in its path)";
+    // Turn about the approach so the TCP x axis follows the bin's x axis (a calm wrist), then the
+    // other quarter turns the rotation tolerance allows.
+    const Eigen::Vector3d z = tcp.linear().col(2);
+    Eigen::Vector3d preferred = cell_.bin.pose.linear().col(0);
+    preferred -= z * z.dot(preferred);
+    double calm = 0;
+    if (preferred.norm() > 1e-6 && point.rotationTolerance > 0)
+      calm = std::clamp(wrapPi(signedAngle(tcp.linear().col(0), preferred.normalized(), z)),
+                        -point.rotationTolerance, point.rotationTolerance);
+    for (std::size_t turn = 0; turn < wristTurns.size(); ++turn) {
+      const double angle = wrapPi(calm + wristTurns[turn]);
+      if (turn > 0 && std::abs(angle) > point.rotationTolerance + 1e-9) continue;
+      Grasp grasp;
+      grasp.objectId = object.id;
+      grasp.graspPointIndex = index;
+      grasp.tcpPose = tcp;
+      grasp.tcpPose.linear() = Eigen::AngleAxisd(angle, z) * tcp.linear();
+      grasp.partInTcp = grasp.tcpPose.inverse() * object.pose;
+      grasp.approachDistance = point.approachDistance;
+      // Variants rank just below the grasp they vary, never below another part's grasps.
+      const double variantPenalty = 1e-5 * static_cast<double>(lean * wristTurns.size() + turn);
+      grasp.score = strategyScore(grasp, object, fromVertical) + 1e-3 * point.priority - variantPenalty;
+      grasps.push_back(grasp);
+    }
   }
-  grasp.score = strategyScore(grasp, object, residualTilt) + 1e-3 * point.priority;
-  return grasp;
+  if (grasps.empty()) return firstRejection.empty() ? std::string("no variant fits its tolerances") : firstRejection;
+  return grasps;
 }
 
 double GraspPointGrasping::strategyScore(const Grasp& grasp, const ObjectPose& object, double tilt) const {
@@ -147,8 +183,9 @@ Result<std::vector<Grasp>> GraspPointGrasping::computeGrasps(const GraspRequest&
     if (stop.stop_requested()) return fail(ErrorCode::Aborted, "grasp computation stopped");
     if (request.avoidObjectIds.contains(object.id) || object.score < minScore_) continue;
     for (int i = 0; i < static_cast<int>(cell_.part.graspPoints.size()); ++i) {
-      auto result = graspFor(object, i, worldCloud ? &*worldCloud : nullptr);
-      if (auto* grasp = std::get_if<Grasp>(&result)) grasps.push_back(*grasp);
+      auto result = graspsFor(object, i, worldCloud ? &*worldCloud : nullptr);
+      if (auto* found = std::get_if<std::vector<Grasp>>(&result))
+        grasps.insert(grasps.end(), found->begin(), found->end());
       else
         rejections_.push_back("part " + std::to_string(object.id) + ", grasp point " + std::to_string(i) +
                               ": " + std::get<std::string>(result));

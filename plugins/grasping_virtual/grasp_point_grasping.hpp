@@ -4,8 +4,9 @@
 // For every part and grasp point: the TCP pose is the grasp point on the part, tilted towards
 // the vertical within the point's tilt tolerance and turned about the approach axis within its
 // rotation tolerance to keep the wrist near a preferred direction.
-// Grasps whose tool would hit the bin or plunge into neighbouring parts are dropped, the rest
-// are ordered by the chosen pick strategy.
+// Variants leaned towards the bin centre and with the wrist turned give the planner choices near
+// the walls. Grasps whose tool would hit the bin or plunge into neighbouring parts are dropped,
+// the rest are ordered by the chosen pick strategy.
 
 #include <variant>
 
@@ -29,9 +30,10 @@ class GraspPointGrasping : public Grasping {
   const std::vector<std::string>& rejections() const { return rejections_; }
 
  private:
-  /// The grasp for one part and grasp point, or why there is none.
-  std::variant<Grasp, std::string> graspFor(const ObjectPose& object, int pointIndex,
-                                            const PointCloud* worldCloud) const;
+  /// The grasps for one part and grasp point (the best first, then variants leaned away from
+  /// the walls and with the wrist turned), or why there is none.
+  std::variant<std::vector<Grasp>, std::string> graspsFor(const ObjectPose& object, int pointIndex,
+                                                          const PointCloud* worldCloud) const;
   double strategyScore(const Grasp& grasp, const ObjectPose& object, double tilt) const;
 
   cell::Cell cell_;

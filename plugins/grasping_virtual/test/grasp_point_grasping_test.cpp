@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 
 #include "plugins/grasping_virtual/grasp_point_grasping.hpp"
@@ -39,6 +40,14 @@ plugins::GraspPointGrasping configured(const cell::Cell& cell, nlohmann::json pa
   return g;
 }
 
+/// Part ids in the order their first grasp appears.
+std::vector<std::int64_t> objectOrder(const std::vector<Grasp>& grasps) {
+  std::vector<std::int64_t> order;
+  for (const auto& g : grasps)
+    if (std::find(order.begin(), order.end(), g.objectId) == order.end()) order.push_back(g.objectId);
+  return order;
+}
+
 ObjectPose part(std::int64_t id, Eigen::Vector3d binXyz, Eigen::Vector3d rpy, const cell::Cell& c) {
   ObjectPose o;
   o.id = id;
@@ -54,7 +63,14 @@ TEST(VirtualGrasping, FlatPartIsGraspedFromAboveOnItsCrown) {
   request.objects = {part(4, {0, 0, 0.0}, {0, 0, 0.3}, c)};
   auto grasps = g.computeGrasps(request, {});
   ASSERT_TRUE(grasps);
-  ASSERT_EQ(grasps->size(), 1u) << (g.rejections().empty() ? "" : g.rejections()[0]);
+  // The calm-wrist grasp first, then the three other quarter turns (the bin centre needs no lean).
+  ASSERT_EQ(grasps->size(), 4u) << (g.rejections().empty() ? "" : g.rejections()[0]);
+  for (const auto& variant : *grasps) {
+    EXPECT_EQ(variant.graspPointIndex, 0);
+    EXPECT_TRUE(variant.tcpPose.translation().isApprox(Eigen::Vector3d(1.0, 0, 0.425), 1e-9));
+    EXPECT_LT(variant.score, grasps->front().score + 1e-12);
+  }
+  EXPECT_NEAR((*grasps)[3].tcpPose.linear().col(0).x(), -1.0, 1e-9);  // the half turn
   const auto& grasp = grasps->front();
   EXPECT_EQ(grasp.objectId, 4);
   EXPECT_EQ(grasp.graspPointIndex, 0);
@@ -75,8 +91,8 @@ TEST(VirtualGrasping, UpsideDownPartIsGraspedInside) {
   GraspRequest request;
   request.objects = {part(1, {0, 0, 0.027}, {kPi, 0, 0}, c)};
   const auto grasps = *g.computeGrasps(request, {});
-  ASSERT_EQ(grasps.size(), 1u);
-  EXPECT_EQ(grasps[0].graspPointIndex, 1);
+  ASSERT_EQ(grasps.size(), 4u);
+  for (const auto& variant : grasps) EXPECT_EQ(variant.graspPointIndex, 1);
   EXPECT_NEAR(grasps[0].tcpPose.linear().col(2).z(), -1.0, 1e-9);
 }
 
@@ -86,7 +102,7 @@ TEST(VirtualGrasping, TiltToleranceStraightensTheApproach) {
   GraspRequest request;
   request.objects = {part(2, {0, 0, 0.02}, {0.5, 0, 0}, c)};  // tilted 0.5 rad < tolerance 0.6
   const auto grasps = *g.computeGrasps(request, {});
-  ASSERT_EQ(grasps.size(), 1u);
+  ASSERT_FALSE(grasps.empty());
   EXPECT_NEAR(grasps[0].tcpPose.linear().col(2).z(), -1.0, 1e-9);
   // A part tilted beyond tolerance + maximum approach tilt gets no grasp at its crown.
   request.objects = {part(3, {0, 0, 0.05}, {0.6 + 50 * kPi / 180, 0, 0}, c)};
@@ -101,14 +117,35 @@ TEST(VirtualGrasping, GraspsThatWouldHitTheBinWallAreRejected) {
   // bin centre (fine), grasping inside means a tool leaning out over the +x wall (rejected).
   request.objects = {part(5, {0.27, 0, 0.05}, {0, -1.5, 0}, c)};
   const auto grasps = *g.computeGrasps(request, {});
-  ASSERT_EQ(grasps.size(), 1u);
-  EXPECT_EQ(grasps[0].graspPointIndex, 0);
+  ASSERT_FALSE(grasps.empty());
+  for (const auto& variant : grasps) EXPECT_EQ(variant.graspPointIndex, 0);
   ASSERT_EQ(g.rejections().size(), 1u);
   EXPECT_NE(g.rejections()[0].find("grasp point 1: the tool hits the bin wall +x"), std::string::npos)
       << g.rejections()[0];
   // The same part in the middle of the bin can be grasped both ways.
   request.objects = {part(5, {0.0, 0, 0.05}, {0, -1.5, 0}, c)};
-  EXPECT_EQ(g.computeGrasps(request, {})->size(), 2u);
+  const auto both = *g.computeGrasps(request, {});
+  EXPECT_TRUE(std::any_of(both.begin(), both.end(), [](const auto& x) { return x.graspPointIndex == 0; }));
+  EXPECT_TRUE(std::any_of(both.begin(), both.end(), [](const auto& x) { return x.graspPointIndex == 1; }));
+  EXPECT_TRUE(g.rejections().empty());
+}
+
+TEST(VirtualGrasping, NearAWallVariantsLeanTheToolTowardsTheCentre) {
+  const auto c = hatCell();
+  auto g = configured(c);
+  GraspRequest request;
+  request.objects = {part(7, {0.2, 0, 0.0}, {0, 0, 0}, c)};  // flat, 10 cm from the +x wall
+  const auto grasps = *g.computeGrasps(request, {});
+  ASSERT_EQ(grasps.size(), 12u);  // 3 leans x 4 wrist turns
+  EXPECT_NEAR(grasps[0].tcpPose.linear().col(2).z(), -1.0, 1e-9);
+  // The leaned variants' tool body (along -approach) points back towards the bin centre (-x).
+  const Eigen::Vector3d toolAxis = -grasps[4].tcpPose.linear().col(2);
+  EXPECT_LT(toolAxis.x(), -0.15);
+  EXPECT_NEAR(std::acos(-grasps[8].tcpPose.linear().col(2).z()), 0.4, 1e-9);
+  for (const auto& variant : grasps) {
+    EXPECT_TRUE(variant.tcpPose.translation().isApprox(grasps[0].tcpPose.translation(), 1e-12));
+    EXPECT_TRUE((variant.tcpPose * variant.partInTcp).isApprox(request.objects[0].pose, 1e-9));
+  }
 }
 
 TEST(VirtualGrasping, GraspsThatPlungeIntoANeighbourAreRejected) {
@@ -127,7 +164,7 @@ TEST(VirtualGrasping, GraspsThatPlungeIntoANeighbourAreRejected) {
   EXPECT_NE(g.rejections()[0].find("plunge into a neighbouring part"), std::string::npos);
   // Points on the part's own crown (the contact zone) do not count.
   for (auto& p : frame.cloud.points) p.z() = 0.4255f;
-  EXPECT_EQ(g.computeGrasps(request, {})->size(), 1u);
+  EXPECT_FALSE(g.computeGrasps(request, {})->empty());
 }
 
 TEST(VirtualGrasping, OrderFollowsTheStrategyAndSkipsAvoidedParts) {
@@ -138,17 +175,20 @@ TEST(VirtualGrasping, OrderFollowsTheStrategyAndSkipsAvoidedParts) {
   request.objects[0].score = 0.99;
   auto highest = configured(c);
   auto grasps = *highest.computeGrasps(request, {});
-  ASSERT_EQ(grasps.size(), 3u);
-  EXPECT_EQ(grasps[0].objectId, 1);
-  EXPECT_EQ(grasps[1].objectId, 2);
+  // Every variant of a part comes before the next part's grasps.
+  EXPECT_EQ(objectOrder(grasps), (std::vector<std::int64_t>{1, 2, 0}));
+  for (std::size_t i = 1; i < grasps.size(); ++i)
+    if (grasps[i].objectId != grasps[i - 1].objectId)
+      EXPECT_EQ(std::count_if(grasps.begin() + static_cast<long>(i), grasps.end(),
+                              [&](const auto& x) { return x.objectId == grasps[i - 1].objectId; }),
+                0);
   auto best = configured(c, {{"strategy", "best_score"}});
   EXPECT_EQ(best.computeGrasps(request, {})->front().objectId, 0);
   auto centre = configured(c, {{"strategy", "closest_to_center"}});
   EXPECT_EQ(centre.computeGrasps(request, {})->front().objectId, 1);
   request.avoidObjectIds = {1};
   grasps = *highest.computeGrasps(request, {});
-  ASSERT_EQ(grasps.size(), 2u);
-  EXPECT_EQ(grasps[0].objectId, 2);
+  EXPECT_EQ(objectOrder(grasps), (std::vector<std::int64_t>{2, 0}));
 }
 
 TEST(VirtualGrasping, ConfigureNeedsGraspPoints) {
