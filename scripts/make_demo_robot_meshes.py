@@ -3,7 +3,7 @@
 
 The robot is a 6-axis arm of the 20 kg / 1.81 m class, built from boxes and cylinders in each
 link's frame as resources/cells/demo/models/robot/kr20_r1810.urdf defines them (metres). The tool
-is a vacuum cup on a 200 mm rod in the flange frame (millimetres, +Z out of the flange).
+is a vacuum cup on a 350 mm rod in the flange frame (millimetres, +Z out of the flange).
 
 Usage: scripts/make_demo_robot_meshes.py [cell folder]   (default resources/cells/demo)
 Standard library only.
@@ -104,12 +104,14 @@ def robot_links():
 
 
 def vacuum_tool():
-    """Adapter plate, rod and cup in the flange frame, millimetres; the cup lip is at z = 200."""
+    """Adapter plate, rod and cup in the flange frame, millimetres; the cup lip is at z = 350.
+
+    The long rod lets the wrist stay above the bin's rim while the cup reaches the floor."""
     return (
         frustum("z", (0, 0), 40, 40, 0, 15)
-        + frustum("z", (0, 0), 12, 12, 15, 170)
-        + frustum("z", (0, 0), 18, 18, 170, 186)
-        + frustum("z", (0, 0), 18, 15, 186, 200)
+        + frustum("z", (0, 0), 12, 12, 15, 320)
+        + frustum("z", (0, 0), 18, 18, 320, 336)
+        + frustum("z", (0, 0), 18, 15, 336, 350)
     )
 
 

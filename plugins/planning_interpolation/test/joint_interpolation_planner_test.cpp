@@ -165,10 +165,11 @@ TEST(JointInterpolationPlanner, MotionThroughABinWallIsRejected) {
   EXPECT_NE(t.error().message.find("bin wall +x"), std::string::npos) << t.error().message;
   EXPECT_NE(t.error().message.find("collides at s="), std::string::npos);
 
-  // Over the wall is fine.
+  // Over the wall is fine (to just beyond the wall: with the 350 mm tool 1.55 m is out of reach).
   const auto high = f.ik(Fixture::down({1.15, 0.0, 0.95}));
-  EXPECT_TRUE(
-      f.planner->plan(f.request(high, Fixture::down({1.55, 0.0, 0.95}), MotionType::Linear), {}));
+  const auto over =
+      f.planner->plan(f.request(high, Fixture::down({1.45, 0.0, 0.95}), MotionType::Linear), {});
+  EXPECT_TRUE(over) << over.error().describe();
 
   // A free motion whose straight joint line cuts through the -y wall.
   const auto inside = f.ik(Fixture::down({1.05, 0.10, 0.50}));
@@ -278,7 +279,8 @@ TEST(DemoCell, HomeAndDropAreFreeWithinLimitsAndClearOfTheCamera) {
       f.planner->plan(f.request(f.cell.dropJoints, f.cell.homeJoints, MotionType::Free), {}));
 
   const Pose drop = *f.model->tcpPose(f.cell.dropJoints);
-  EXPECT_LT((drop.translation() - Eigen::Vector3d(0, -1.0, 0.6)).norm(), 0.05);
+  // Over the drop place at (0, -1.0), the 350 mm tool's cup 0.45 m above the floor.
+  EXPECT_LT((drop.translation() - Eigen::Vector3d(0, -1.0, 0.45)).norm(), 0.05);
   EXPECT_LT((drop.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 0.05);  // tool down
 
   // At home no link origin, wrist point or point of the tool is in the camera's view (with 10 %

@@ -1,0 +1,27 @@
+# Runs the demo archive until its bin is empty and checks the report: 13 parts picked, bin
+# empty, one report entry per cycle, every cycle time positive.
+file(REMOVE ${REPORT})
+execute_process(
+  COMMAND ${PDK} --plugin-dir ${PLUGINS} run ${ARCHIVE} --cycles 0 --seed 1 --report ${REPORT}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "pdk run failed (${rc}): ${err}")
+endif()
+file(READ ${REPORT} report)
+string(JSON picks GET "${report}" picks)
+string(JSON empty GET "${report}" bin_empty)
+string(JSON cycles LENGTH "${report}" cycles)
+if(NOT picks EQUAL 13 OR NOT empty)
+  message(FATAL_ERROR "expected 13 picks and an empty bin, got ${picks} picks, bin_empty=${empty}")
+endif()
+math(EXPR last "${cycles} - 1")
+foreach(i RANGE ${last})
+  string(JSON seconds GET "${report}" cycles ${i} cycle_seconds)
+  if(NOT seconds GREATER 0)
+    message(FATAL_ERROR "cycle ${i} has cycle time ${seconds}")
+  endif()
+endforeach()
+if(NOT out MATCHES "cycle 1: picked part [0-9]+ \\| cycle time [0-9.]+ s \\(cell clock\\) \\| compute")
+  message(FATAL_ERROR "per-cycle line missing from the output")
+endif()
