@@ -10,6 +10,7 @@ add_library(pdk_engine SHARED
   core/image.cpp
   core/joint.cpp
   core/json_io.cpp
+  core/text.cpp
   params/schema.cpp
   services/service.cpp
   plugin/registry.cpp

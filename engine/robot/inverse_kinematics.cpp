@@ -2,7 +2,6 @@
 // caller's seed, then from deterministic random seeds, keeping solutions inside the joint limits.
 
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <numbers>
 #include <random>
@@ -12,6 +11,7 @@
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
 
+#include "engine/core/text.hpp"
 #include "engine/robot/robot_model.hpp"
 
 namespace pdk::robot {
@@ -19,15 +19,6 @@ namespace pdk::robot {
 namespace {
 
 /// printf-style formatting (g++ 12 has no <format>).
-[[gnu::format(printf, 1, 2)]] std::string strf(const char* format, ...) {
-  char buffer[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  return buffer;
-}
-
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
 KDL::Vector toKdl(const Eigen::Vector3d& v) { return KDL::Vector(v.x(), v.y(), v.z()); }
@@ -86,7 +77,7 @@ Result<std::vector<double>> RobotModel::inverseKinematics(const Pose& worldFromT
                                                           const std::vector<double>& seed,
                                                           const IkOptions& options) const {
   if (seed.size() != dof())
-    return fail(ErrorCode::InvalidInput, strf("IK seed has %zu values, robot '%s' has %zu joints",
+    return fail(ErrorCode::InvalidInput, formatText("IK seed has %zu values, robot '%s' has %zu joints",
                                               seed.size(), name().c_str(), dof()));
   for (double v : seed)
     if (!std::isfinite(v)) return fail(ErrorCode::InvalidInput, "IK seed is not finite");
@@ -160,7 +151,7 @@ Result<std::vector<double>> RobotModel::inverseKinematics(const Pose& worldFromT
   if (best) return *best;
   const auto& t = worldFromTcp.translation();
   return fail(ErrorCode::Unreachable,
-              strf("no inverse-kinematics solution within the joint limits of robot '%s' for the "
+              formatText("no inverse-kinematics solution within the joint limits of robot '%s' for the "
                    "TCP at (%.4f, %.4f, %.4f) m (best residual %.3g after %d seeds): move the "
                    "target within reach or change the tool orientation",
                    name().c_str(), t.x(), t.y(), t.z(), bestResidual, options.randomRestarts + 1));

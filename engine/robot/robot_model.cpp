@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <deque>
 #include <map>
 #include <set>
+
+#include "engine/core/text.hpp"
 
 namespace pdk::robot {
 
@@ -31,15 +32,6 @@ std::string_view toString(JointType type) {
 namespace {
 
 /// printf-style formatting (g++ 12 has no <format>).
-[[gnu::format(printf, 1, 2)]] std::string strf(const char* format, ...) {
-  char buffer[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  return buffer;
-}
-
 bool moves(JointType type) {
   return type == JointType::Revolute || type == JointType::Continuous ||
          type == JointType::Prismatic;
@@ -47,7 +39,7 @@ bool moves(JointType type) {
 
 std::unexpected<Error> countMismatch(std::size_t given, const std::string& robot, std::size_t dof) {
   return fail(ErrorCode::InvalidInput,
-              strf("%zu joint values given, robot '%s' has %zu", given, robot.c_str(), dof));
+              formatText("%zu joint values given, robot '%s' has %zu", given, robot.c_str(), dof));
 }
 
 std::string joinNames(const std::vector<std::string>& names) {
@@ -212,7 +204,7 @@ Status RobotModel::checkJoints(const std::vector<double>& q, double tolerance) c
     const auto& l = limits_[i];
     if (l.hasPositionLimits && (q[i] < l.lower - tolerance || q[i] > l.upper + tolerance))
       return fail(ErrorCode::InvalidInput,
-                  strf("joint '%s' value %.6g is outside its limits [%.6g, %.6g]",
+                  formatText("joint '%s' value %.6g is outside its limits [%.6g, %.6g]",
                        jointNames_[i].c_str(), q[i], l.lower, l.upper));
   }
   return {};

@@ -2,6 +2,7 @@
 
 #include <exception>
 
+#include "engine/core/guarded.hpp"
 #include "engine/io/frame_recorder.hpp"
 #include "engine/sim/simulated_cell.hpp"
 
@@ -11,18 +12,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Runs `body`, turning any exception into an Internal error: nothing may escape the plugin.
-template <class T, class Body>
-Result<T> guarded(const char* what, const Body& body) {
-  try {
-    return body();
-  } catch (const std::exception& e) {
-    return fail(ErrorCode::Internal,
-                std::string("ReplayCapture: ") + what + " failed: " + e.what());
-  } catch (...) {
-    return fail(ErrorCode::Internal, std::string("ReplayCapture: ") + what + " failed");
-  }
-}
+const std::string kServiceName = "ReplayCapture";
 
 Result<std::vector<fs::path>> framesIn(const fs::path& folder) {
   auto frames = io::listFrames(folder);
@@ -66,7 +56,7 @@ params::Schema ReplayCapture::schema() {
 
 Status ReplayCapture::configure(const nlohmann::json& params, const ServiceContext& context) {
   std::lock_guard lock(mutex_);
-  return guarded<void>("configure", [&]() -> Status {
+  return pdk::guarded<void>(kServiceName, "configure", [&]() -> Status {
     if (connected_)
       return fail(ErrorCode::InvalidInput, "ReplayCapture: disconnect before configuring again");
     configured_ = false;
@@ -97,7 +87,7 @@ Status ReplayCapture::configure(const nlohmann::json& params, const ServiceConte
 
 Status ReplayCapture::connect(std::stop_token stop) {
   std::lock_guard lock(mutex_);
-  return guarded<void>("connect", [&]() -> Status {
+  return pdk::guarded<void>(kServiceName, "connect", [&]() -> Status {
     if (!configured_)
       return fail(ErrorCode::NotConnected, "ReplayCapture: configure() must come before connect()");
     if (stop.stop_requested()) return fail(ErrorCode::Aborted, "ReplayCapture: connect cancelled");
@@ -152,12 +142,12 @@ Result<Frame> ReplayCapture::next(std::stop_token stop) {
 
 Result<Frame> ReplayCapture::capture3D(std::stop_token stop) {
   std::lock_guard lock(mutex_);
-  return guarded<Frame>("capture", [&] { return next(stop); });
+  return pdk::guarded<Frame>(kServiceName, "capture", [&] { return next(stop); });
 }
 
 Result<Frame> ReplayCapture::capture2D(std::stop_token stop) {
   std::lock_guard lock(mutex_);
-  return guarded<Frame>("capture", [&]() -> Result<Frame> {
+  return pdk::guarded<Frame>(kServiceName, "capture", [&]() -> Result<Frame> {
     auto frame = next(stop);
     if (!frame) return frame;
     frame->cloud = {};

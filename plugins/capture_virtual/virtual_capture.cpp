@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "engine/core/guarded.hpp"
 #include "engine/sim/simulated_cell.hpp"
 #include "plugins/capture_virtual/bin_geometry.hpp"
 #include "plugins/capture_virtual/mesh_loader.hpp"
@@ -12,23 +13,12 @@
 namespace pdk::capture_virtual {
 namespace {
 
+const std::string kServiceName = "VirtualCapture";
+
 std::string seconds(double s) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.2f s", s);
   return buffer;
-}
-
-/// Runs `body`, turning any exception into an Internal error: nothing may escape the plugin.
-template <class T, class Body>
-Result<T> guarded(const char* what, const Body& body) {
-  try {
-    return body();
-  } catch (const std::exception& e) {
-    return fail(ErrorCode::Internal,
-                std::string("VirtualCapture: ") + what + " failed: " + e.what());
-  } catch (...) {
-    return fail(ErrorCode::Internal, std::string("VirtualCapture: ") + what + " failed");
-  }
 }
 
 }  // namespace
@@ -40,7 +30,7 @@ params::Schema VirtualCapture::schema() { return virtualCaptureSchema(); }
 
 Status VirtualCapture::configure(const nlohmann::json& params, const ServiceContext& context) {
   std::lock_guard lock(mutex_);
-  return guarded<void>("configure", [&]() -> Status {
+  return pdk::guarded<void>(kServiceName, "configure", [&]() -> Status {
     if (connected_)
       return fail(ErrorCode::InvalidInput, "VirtualCapture: disconnect before configuring again");
     configured_ = false;
@@ -87,7 +77,7 @@ Status VirtualCapture::configure(const nlohmann::json& params, const ServiceCont
 
 Status VirtualCapture::connect(std::stop_token stop) {
   std::lock_guard lock(mutex_);
-  return guarded<void>("connect", [&]() -> Status {
+  return pdk::guarded<void>(kServiceName, "connect", [&]() -> Status {
     if (!configured_)
       return fail(ErrorCode::NotConnected,
                   "VirtualCapture: configure() must come before connect()");
@@ -140,7 +130,7 @@ Result<Frame> VirtualCapture::capture2D(std::stop_token stop) { return capture(f
 
 Result<Frame> VirtualCapture::capture(bool withDepth, std::stop_token stop) {
   std::lock_guard lock(mutex_);
-  return guarded<Frame>("capture", [&] { return captureLocked(withDepth, stop); });
+  return pdk::guarded<Frame>(kServiceName, "capture", [&] { return captureLocked(withDepth, stop); });
 }
 
 Result<Frame> VirtualCapture::captureLocked(bool withDepth, std::stop_token stop) {

@@ -2,24 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <numbers>
+
+#include "engine/core/text.hpp"
 
 namespace pdk::plugins {
 
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-[[gnu::format(printf, 1, 2)]] std::string strf(const char* format, ...) {
-  char buffer[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  return buffer;
-}
 
 }  // namespace
 
@@ -252,7 +244,7 @@ std::optional<VirtualGripper::Contact> VirtualGripper::surfaceContact(const Pose
       best = c;
   }
   if (!best) {
-    why = nearest ? strf(
+    why = nearest ? formatText(
                         "nearest part %lld is %.1f mm away, its surface tilted %.0f deg from the "
                         "tool axis; contact needs %.1f mm and %.0f deg",
                         static_cast<long long>(nearest->id), nearest->distance * 1e3,
@@ -287,18 +279,18 @@ std::optional<VirtualGripper::Contact> VirtualGripper::jawContact(const Pose& tc
     }
     if (inside == 0) continue;
     if (!(yMin < 0 && yMax > 0)) {
-      why = strf("part %lld is beside the closing axis, not between the fingers",
+      why = formatText("part %lld is beside the closing axis, not between the fingers",
                  static_cast<long long>(part.id));
       continue;
     }
     if (yMax > 0.5 * open || yMin < -0.5 * open) {
-      why = strf("part %lld is wider than the jaw opening %.1f mm where the fingers close",
+      why = formatText("part %lld is wider than the jaw opening %.1f mm where the fingers close",
                  static_cast<long long>(part.id), open * 1e3);
       continue;
     }
     const double width = yMax - yMin;
     if (width < targetOpening) {
-      why = strf(
+      why = formatText(
           "part %lld is %.1f mm wide between the fingers, narrower than the target "
           "opening %.1f mm",
           static_cast<long long>(part.id), width * 1e3, targetOpening * 1e3);
@@ -352,17 +344,17 @@ Result<ToolResult> VirtualGripper::grip(const ToolCommand& command, std::stop_to
         return fail(ErrorCode::LostPart,
                     "magnet picked up nothing: no part at the magnet face (" + why + ")");
       case cell::ToolKind::ParallelJaw:
-        return fail(ErrorCode::LostPart, strf("jaws closed to %.1f mm without a part: %s",
+        return fail(ErrorCode::LostPart, formatText("jaws closed to %.1f mm without a part: %s",
                                               command.opening * 1e3, why.c_str()));
     }
   }
   if (failNow)
     return fail(ErrorCode::LostPart,
-                strf("%s did not hold part %lld although it touched it (injected grip failure)",
+                formatText("%s did not hold part %lld although it touched it (injected grip failure)",
                      toolName().c_str(), static_cast<long long>(contact->id)));
   if (!simulation_->attach(contact->id, tcp.inverse() * contact->worldFromPart))
     return fail(ErrorCode::LostPart,
-                strf("part %lld could not be attached: it is no longer in the bin",
+                formatText("part %lld could not be attached: it is no longer in the bin",
                      static_cast<long long>(contact->id)));
   holding_ = true;
   heldId_ = contact->id;

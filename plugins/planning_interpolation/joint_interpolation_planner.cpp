@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <numbers>
 
+#include "engine/core/text.hpp"
 #include "plugins/planning_interpolation/time_parameterization.hpp"
 
 namespace pdk::plugins {
@@ -13,15 +13,6 @@ namespace pdk::plugins {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-[[gnu::format(printf, 1, 2)]] std::string strf(const char* format, ...) {
-  char buffer[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  return buffer;
-}
 
 double maxDifference(const std::vector<double>& a, const std::vector<double>& b,
                      std::size_t* at = nullptr) {
@@ -127,7 +118,7 @@ Status JointInterpolationPlanner::keepGoing(const std::stop_token& stop, Clock::
   if (stop.stop_requested()) return fail(ErrorCode::Aborted, "planning cancelled");
   if (Clock::now() > deadline)
     return fail(ErrorCode::PlanningFailed,
-                strf("planning time-out after %lld ms; raise the planning budget or use coarser "
+                formatText("planning time-out after %lld ms; raise the planning budget or use coarser "
                      "steps",
                      static_cast<long long>(budget.count())));
   return {};
@@ -155,7 +146,7 @@ Result<std::vector<std::vector<double>>> JointInterpolationPlanner::linearPath(
     auto q = robot_->inverseKinematics(pose, path.back(), continuous);
     if (!q)
       return fail(ErrorCode::PlanningFailed,
-                  strf("linear motion has no inverse-kinematics solution next to the previous step "
+                  formatText("linear motion has no inverse-kinematics solution next to the previous step "
                        "at s=%.2f: the line leaves the robot's reach or runs into a singularity",
                        s));
     std::size_t joint = 0;
@@ -163,7 +154,7 @@ Result<std::vector<std::vector<double>>> JointInterpolationPlanner::linearPath(
     if (jump > maxJointJump_)
       return fail(
           ErrorCode::PlanningFailed,
-          strf("linear motion crosses a singularity or IK branch at s=%.2f: joint '%s' "
+          formatText("linear motion crosses a singularity or IK branch at s=%.2f: joint '%s' "
                "jumps %.1f deg in one %.1f mm step",
                s, robot_->jointNames()[joint].c_str(), jump / kDeg, distance / steps * 1e3));
     path.push_back(std::move(*q));
@@ -209,10 +200,10 @@ Status JointInterpolationPlanner::checkPath(const std::vector<std::vector<double
         const double s = (static_cast<double>(k) + u) / static_cast<double>(segments);
         return fail(ErrorCode::PlanningFailed,
                     request.type == MotionType::Free
-                        ? strf("the straight joint path collides at s=%.2f: %s "
+                        ? formatText("the straight joint path collides at s=%.2f: %s "
                                "(JointInterpolationPlanner does not plan around obstacles)",
                                s, hit->describe().c_str())
-                        : strf("linear motion collides at s=%.2f: %s", s, hit->describe().c_str()));
+                        : formatText("linear motion collides at s=%.2f: %s", s, hit->describe().c_str()));
       }
     }
   }
@@ -226,10 +217,10 @@ Result<JointTrajectory> JointInterpolationPlanner::plan(const MotionRequest& req
   if (!world_) return fail(ErrorCode::InvalidInput, "JointInterpolationPlanner is not configured");
   if (!(request.speedScale > 0 && request.speedScale <= 1))
     return fail(ErrorCode::InvalidInput,
-                strf("speed scale %g is outside (0, 1]", request.speedScale));
+                formatText("speed scale %g is outside (0, 1]", request.speedScale));
   if (request.budget.count() <= 0)
     return fail(ErrorCode::PlanningFailed,
-                strf("planning time-out after %lld ms: the budget is empty",
+                formatText("planning time-out after %lld ms: the budget is empty",
                      static_cast<long long>(request.budget.count())));
   if (auto ok = robot_->checkJoints(request.start, 1e-6); !ok)
     return fail(ErrorCode::InvalidInput, "start state: " + ok.error().message);

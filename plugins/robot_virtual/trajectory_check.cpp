@@ -1,23 +1,11 @@
 #include "plugins/robot_virtual/trajectory_check.hpp"
 
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 
+#include "engine/core/text.hpp"
+
 namespace pdk::plugins {
-
-namespace {
-
-[[gnu::format(printf, 1, 2)]] std::string strf(const char* format, ...) {
-  char buffer[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  return buffer;
-}
-
-}  // namespace
 
 Status checkTrajectory(const JointTrajectory& trajectory, const TrajectoryLimits& limits) {
   const auto& names = limits.jointNames;
@@ -27,12 +15,12 @@ Status checkTrajectory(const JointTrajectory& trajectory, const TrajectoryLimits
   if (!trajectory.jointNames.empty()) {
     if (trajectory.jointNames.size() != n)
       return fail(ErrorCode::InvalidInput,
-                  strf("the trajectory names %zu joints, the robot has %zu",
+                  formatText("the trajectory names %zu joints, the robot has %zu",
                        trajectory.jointNames.size(), n));
     for (std::size_t i = 0; i < n; ++i)
       if (trajectory.jointNames[i] != names[i])
         return fail(ErrorCode::InvalidInput,
-                    strf("trajectory joint %zu is '%s', the robot's is '%s'", i + 1,
+                    formatText("trajectory joint %zu is '%s', the robot's is '%s'", i + 1,
                          trajectory.jointNames[i].c_str(), names[i].c_str()));
   }
   const bool haveLimits = limits.limits.size() == n;
@@ -40,25 +28,25 @@ Status checkTrajectory(const JointTrajectory& trajectory, const TrajectoryLimits
     const auto& p = points[k];
     if (p.positions.size() != n)
       return fail(ErrorCode::InvalidInput,
-                  strf("trajectory point %zu has %zu joint values, the robot has %zu joints", k,
+                  formatText("trajectory point %zu has %zu joint values, the robot has %zu joints", k,
                        p.positions.size(), n));
     if (!std::isfinite(p.timeFromStart) || p.timeFromStart < 0)
       return fail(ErrorCode::InvalidInput,
-                  strf("trajectory point %zu has an invalid time %g s", k, p.timeFromStart));
+                  formatText("trajectory point %zu has an invalid time %g s", k, p.timeFromStart));
     if (k > 0 && p.timeFromStart < points[k - 1].timeFromStart)
       return fail(ErrorCode::InvalidInput,
-                  strf("trajectory point %zu goes back in time (%.6f s after %.6f s)", k,
+                  formatText("trajectory point %zu goes back in time (%.6f s after %.6f s)", k,
                        p.timeFromStart, points[k - 1].timeFromStart));
     for (std::size_t i = 0; i < n; ++i) {
       const double q = p.positions[i];
       if (!std::isfinite(q))
         return fail(ErrorCode::InvalidInput,
-                    strf("trajectory point %zu: joint '%s' is not finite", k, names[i].c_str()));
+                    formatText("trajectory point %zu: joint '%s' is not finite", k, names[i].c_str()));
       if (haveLimits) {
         const auto& l = limits.limits[i];
         if (l.hasPositionLimits && (q < l.lower - 1e-6 || q > l.upper + 1e-6))
           return fail(ErrorCode::InvalidInput,
-                      strf("trajectory point %zu (t = %.3f s): joint '%s' = %.5f is outside its "
+                      formatText("trajectory point %zu (t = %.3f s): joint '%s' = %.5f is outside its "
                            "limits [%.5f, %.5f]",
                            k, p.timeFromStart, names[i].c_str(), q, l.lower, l.upper));
       }
@@ -70,7 +58,7 @@ Status checkTrajectory(const JointTrajectory& trajectory, const TrajectoryLimits
       if (std::abs(offset) > limits.startTolerance)
         return fail(
             ErrorCode::InvalidInput,
-            strf("the trajectory starts at joint '%s' = %.5f rad but the robot is at "
+            formatText("the trajectory starts at joint '%s' = %.5f rad but the robot is at "
                  "%.5f rad (%.5f apart, tolerance %.5f): plan from the robot's current state",
                  names[i].c_str(), points.front().positions[i], limits.current[i], offset,
                  limits.startTolerance));
@@ -91,7 +79,7 @@ Status checkTrajectory(const JointTrajectory& trajectory, const TrajectoryLimits
       if (dt <= 0) {
         if (std::abs(dq) > 1e-9)
           return fail(ErrorCode::InvalidInput,
-                      strf("trajectory points %zu and %zu share the time %.6f s but joint '%s' "
+                      formatText("trajectory points %zu and %zu share the time %.6f s but joint '%s' "
                            "moves %.5f between them",
                            k - 1, k, points[k].timeFromStart, names[i].c_str(), dq));
         continue;
@@ -100,7 +88,7 @@ Status checkTrajectory(const JointTrajectory& trajectory, const TrajectoryLimits
       const double vmax = limits.limits[i].velocity;
       if (std::abs(s.v[i]) > vmax * (1 + limits.relativeTolerance) + 1e-9)
         return fail(ErrorCode::InvalidInput,
-                    strf("trajectory segment %zu (t = %.3f s): joint '%s' moves at %.4f rad/s, its "
+                    formatText("trajectory segment %zu (t = %.3f s): joint '%s' moves at %.4f rad/s, its "
                          "velocity limit is %.4f rad/s; plan with a lower speed scale",
                          k, points[k - 1].timeFromStart, names[i].c_str(), std::abs(s.v[i]), vmax));
     }
@@ -119,11 +107,11 @@ Status checkTrajectory(const JointTrajectory& trajectory, const TrajectoryLimits
       const double amax = limits.limits[i].acceleration;
       if (amax > 0 && std::abs(a) > amax * (1 + limits.relativeTolerance) + 1e-9)
         return fail(ErrorCode::InvalidInput,
-                    strf("trajectory %s: joint '%s' accelerates at %.3f rad/s^2, its acceleration "
+                    formatText("trajectory %s: joint '%s' accelerates at %.3f rad/s^2, its acceleration "
                          "limit is %.3f rad/s^2; plan with a lower speed scale",
                          k == 0                 ? "start"
                          : k == segments.size() ? "end"
-                                                : strf("waypoint %zu", k).c_str(),
+                                                : formatText("waypoint %zu", k).c_str(),
                          names[i].c_str(), std::abs(a), amax));
     }
   }

@@ -2,24 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 
 #include "engine/cell/cell.hpp"
+#include "engine/core/text.hpp"
 #include "plugins/robot_virtual/trajectory_check.hpp"
 
 namespace pdk::plugins {
 
 namespace {
-
-[[gnu::format(printf, 1, 2)]] std::string strf(const char* format, ...) {
-  char buffer[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  return buffer;
-}
 
 const char* kFaults[] = {"drive over-current", "following error too large", "encoder signal lost",
                          "brake test failed"};
@@ -147,7 +138,7 @@ void VirtualRobotControl::halt() {
 Status VirtualRobotControl::setSpeedOverride(double percent) {
   if (!std::isfinite(percent) || percent < 1 || percent > 100)
     return fail(ErrorCode::InvalidInput,
-                strf("speed override %g %% is outside 1..100 %%", percent));
+                formatText("speed override %g %% is outside 1..100 %%", percent));
   override_ = percent;
   return {};
 }
@@ -217,7 +208,7 @@ Result<ExecutionResult> VirtualRobotControl::execute(const JointTrajectory& traj
   while (true) {
     if (!pace(wallStart, t, stop)) {
       settle(q, std::vector<double>(q.size(), 0.0));
-      return fail(ErrorCode::Aborted, strf("motion halted at t=%.3fs of %.3fs%s", t, duration,
+      return fail(ErrorCode::Aborted, formatText("motion halted at t=%.3fs of %.3fs%s", t, duration,
                                            halted_.load() ? " (halt)" : " (stop requested)"));
     }
     if (faultAt && t >= *faultAt) {
@@ -226,7 +217,7 @@ Result<ExecutionResult> VirtualRobotControl::execute(const JointTrajectory& traj
           std::uniform_int_distribution<std::size_t>(0, jointNames_.size() - 1)(rng_);
       const char* what = kFaults[std::uniform_int_distribution<int>(0, 3)(rng_)];
       return fail(ErrorCode::HardwareFault,
-                  strf("virtual controller fault: %s on '%s' at t=%.3fs (injected); the robot "
+                  formatText("virtual controller fault: %s on '%s' at t=%.3fs (injected); the robot "
                        "stopped, acknowledge the fault to continue",
                        what, jointNames_[joint].c_str(), t));
     }

@@ -1,6 +1,7 @@
 #include "engine/archive/archive.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <set>
@@ -29,7 +30,7 @@ class TempDir {
     std::string name = std::string(info->test_suite_name()) + "_" + info->name();
     for (auto& c : name)
       if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    path_ = fs::temp_directory_path() / ("pdk_archive_test_" + name);
+    path_ = fs::temp_directory_path() / ("pdk_archive_test_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "plugins/capture_virtual/box_decomposition.hpp"
 #include "plugins/capture_virtual/mesh_loader.hpp"
@@ -107,7 +108,7 @@ TEST(MeshLoader, MissingFileIsNotFoundAndNamesThePath) {
 }
 
 TEST(MeshLoader, UnreadableFileIsFormatError) {
-  const auto path = std::filesystem::temp_directory_path() / "pdk_capture_virtual_broken.stl";
+  const auto path = std::filesystem::temp_directory_path() / ("pdk_capture_virtual_broken_" + std::to_string(::getpid()) + ".stl");
   std::ofstream(path) << "this is not a mesh";
   auto mesh = loadMesh(path, 0.001, "cell.part.mesh");
   ASSERT_FALSE(mesh);
@@ -143,7 +144,7 @@ std::string boxText(const std::string& format) {
 
 TEST(MeshLoader, ReadsObjAndPly) {
   for (const std::string format : {"obj", "ply"}) {
-    const auto path = std::filesystem::temp_directory_path() / ("pdk_capture_virtual_box." + format);
+    const auto path = std::filesystem::temp_directory_path() / ("pdk_capture_virtual_box_" + std::to_string(::getpid()) + "." + format);
     std::ofstream(path) << boxText(format);
     auto mesh = loadMesh(path, 0.001, "test");
     ASSERT_TRUE(mesh) << format << ": " << mesh.error().describe();

@@ -7,6 +7,7 @@
 #include <set>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "engine/plugin/registry.hpp"
 #include "engine/sim/simulated_cell.hpp"
@@ -89,7 +90,7 @@ TEST(VirtualCapture, MissingMeshIsNotFound) {
 
 TEST(VirtualCapture, UnreadableMeshIsFormatError) {
   Rig rig;
-  rig.dataDir = std::filesystem::temp_directory_path() / "pdk_capture_virtual_rig";
+  rig.dataDir = std::filesystem::temp_directory_path() / ("pdk_capture_virtual_rig_" + std::to_string(::getpid()));
   std::filesystem::create_directories(rig.dataDir / "models/part");
   std::ofstream(rig.dataDir / "models/part/hat_part.stl") << "solid? no, garbage";
   VirtualCapture camera;
@@ -367,7 +368,7 @@ TEST(VirtualCapture, SecondCameraAdoptsThePileInTheSimulation) {
 TEST(VirtualCapture, EnvironmentMeshesAreSolidAndSeen) {
   Rig rig;
   // A 100 mm cube standing on the bin floor at its centre, as a cell fixture.
-  const auto path = std::filesystem::temp_directory_path() / "pdk_capture_virtual_fixture.obj";
+  const auto path = std::filesystem::temp_directory_path() / ("pdk_capture_virtual_fixture_" + std::to_string(::getpid()) + ".obj");
   {
     const TriangleMesh cube = makeBox({100, 100, 100});
     std::ofstream out(path);

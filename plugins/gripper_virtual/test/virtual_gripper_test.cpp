@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "engine/cell/cell.hpp"
 #include "engine/cell/cell_json.hpp"
@@ -20,7 +21,7 @@ constexpr double kPi = std::numbers::pi;
 
 /// Writes a closed box part of 120 x 80 x 25 mm (origin at the bottom centre, mm units) as STL.
 fs::path writeBoxPart() {
-  const fs::path dir = fs::temp_directory_path() / "pdk_gripper_virtual_test";
+  const fs::path dir = fs::temp_directory_path() / ("pdk_gripper_virtual_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path file = dir / "box_part.stl";
   const double x = 60, y = 40, z = 25;
