@@ -1,11 +1,12 @@
 // `pdk run ARCHIVE [--cycles N] [--report FILE] [--record DIR]`: runs an archive headless.
 
 #include <cstdio>
-#include <fstream>
+#include <filesystem>
 #include <iostream>
 
 #include "app/cli/cli_common.hpp"
 #include "engine/archive/archive.hpp"
+#include "engine/io/atomic_file.hpp"
 #include "engine/io/run_recorder.hpp"
 #include "engine/pipeline/runner.hpp"
 
@@ -53,24 +54,14 @@ void printSummary(const pipeline::RunReport& run) {
             << "         ended: " << run.endReason << "\n";
 }
 
-/// Writes the report next to its destination, then renames: a reader never sees half a file.
-void writeReport(const std::string& path, const nlohmann::json& report) {
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream out(temp);
-    if (!out) throw CommandError{{ErrorCode::NotFound, "cannot write the report '" + path + "'"}};
-    out << report.dump(2) << "\n";
-    if (!out) throw CommandError{{ErrorCode::Internal, "writing the report '" + path + "' failed"}};
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw CommandError{{ErrorCode::Internal, "cannot move the report into place at '" + path + "'"}};
-  }
-}
-
 void run(const RunOptions& o, const CommonOptions& common) {
+  // Refuse a report that cannot be written before the run, not after it.
+  if (!o.report.empty()) {
+    const auto folder = std::filesystem::path(o.report).parent_path();
+    if (!folder.empty() && !std::filesystem::is_directory(folder))
+      throw CommandError{{ErrorCode::NotFound, "the report's folder '" + folder.string() +
+                                                   "' does not exist; create it or choose another"}};
+  }
   auto registry = loadPlugins(common);
   auto loaded = orThrow(archive::openArchive(o.archive));
   auto spec = loaded.pipeline;
@@ -111,7 +102,8 @@ void run(const RunOptions& o, const CommonOptions& common) {
     auto json = pipeline::toJson(report);
     json["archive"] = o.archive;
     json["seed"] = spec.cycle.seed;
-    writeReport(o.report, json);
+    // All or nothing: a reader of the report never sees half a file.
+    orThrow(io::writeTextAtomic(o.report, json.dump(2) + "\n"));
   }
   if (runner.state() == pipeline::CycleState::Faulted)
     throw CommandError{{ErrorCode::HardwareFault, "the run faulted: " + report.endReason}};
