@@ -11,6 +11,7 @@ add_library(pdk_engine SHARED
   core/joint.cpp
   core/json_io.cpp
   core/text.cpp
+  geometry/mesh_loader.cpp
   params/schema.cpp
   services/service.cpp
   plugin/registry.cpp
@@ -45,6 +46,10 @@ target_link_libraries(pdk_engine
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE libzip::zip OpenSSL::Crypto ${CMAKE_DL_LIBS})
 target_compile_options(pdk_engine PRIVATE -Wall -Wextra)
+
+# Mesh files (STL, OBJ, PLY, DAE) through assimp, private to the engine.
+find_package(assimp REQUIRED)
+target_link_libraries(pdk_engine PRIVATE assimp::assimp)
 
 # Robot model: URDF parsing (urdfdom) and inverse kinematics (orocos KDL), both private.
 find_package(PkgConfig REQUIRED)
@@ -87,7 +92,6 @@ if(PDK_BUILD_TESTS)
   add_dependencies(test_plugin_registry pdk_test_plugins)
 
   # Robot model tests; assimp only to check that the test meshes are valid files.
-  find_package(assimp REQUIRED)
   pdk_engine_test(test_robot_model robot/test/robot_model_test.cpp robot/test/ik_test.cpp)
   target_link_libraries(test_robot_model PRIVATE assimp::assimp)
 endif()

@@ -1,5 +1,4 @@
 # VirtualCapture: simulated structured-light camera over a physics-settled pile of parts.
-find_package(assimp REQUIRED)
 find_package(Bullet REQUIRED)
 find_package(embree 3 REQUIRED)
 
@@ -21,7 +20,7 @@ set_target_properties(pdk_capture_virtual_core PROPERTIES POSITION_INDEPENDENT_C
 target_include_directories(pdk_capture_virtual_core SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(pdk_capture_virtual_core
   PUBLIC pdk_engine
-  PRIVATE assimp::assimp embree ${BULLET_LIBRARIES})
+  PRIVATE embree ${BULLET_LIBRARIES})
 target_compile_options(pdk_capture_virtual_core PRIVATE -Wall -Wextra)
 
 pdk_add_plugin(pdk_capture_virtual

@@ -1,61 +1,17 @@
 #include "plugins/capture_virtual/mesh_loader.hpp"
 
-#include <system_error>
-
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-#include <assimp/Importer.hpp>
+#include "engine/geometry/mesh_loader.hpp"
 
 namespace pdk::capture_virtual {
 
 Result<TriangleMesh> loadMesh(const std::filesystem::path& path, double scale,
                               const std::string& what) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    return fail(ErrorCode::NotFound, what + ": mesh file '" + path.string() +
-                                         "' does not exist; check the path (it is relative to "
-                                         "the cell's data folder)");
-  if (!(scale > 0))
-    return fail(ErrorCode::InvalidParameter,
-                what + ": mesh scale must be > 0 (mesh units to metres, 0.001 for millimetres)");
-
-  Assimp::Importer importer;
-  // Points and lines are of no use to a renderer or a physics engine: drop them.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
-                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  // Normals, colours and texture coordinates go before vertices are joined: STL's per-face
-  // normals would otherwise keep every corner apart and leave the mesh without shared edges.
-  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
-                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
-                                  aiComponent_COLORS | aiComponent_TEXCOORDS);
-  const aiScene* scene =
-      importer.ReadFile(path.string(), aiProcess_RemoveComponent | aiProcess_Triangulate |
-                                           aiProcess_JoinIdenticalVertices |
-                                           aiProcess_PreTransformVertices | aiProcess_SortByPType);
-  if (scene == nullptr)
-    return fail(ErrorCode::FormatError, what + ": cannot read mesh '" + path.string() + "' (" +
-                                            importer.GetErrorString() +
-                                            "); export it as STL, OBJ or PLY");
-
+  auto soup = geometry::loadTriangleMesh(path, scale, what);
+  if (!soup) return std::unexpected(soup.error());
   TriangleMesh mesh;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* in = scene->mMeshes[m];
-    const auto offset = static_cast<std::uint32_t>(mesh.vertices.size());
-    for (unsigned v = 0; v < in->mNumVertices; ++v) {
-      const aiVector3D& p = in->mVertices[v];
-      mesh.vertices.emplace_back(static_cast<float>(p.x * scale), static_cast<float>(p.y * scale),
-                                 static_cast<float>(p.z * scale));
-    }
-    for (unsigned f = 0; f < in->mNumFaces; ++f) {
-      const aiFace& face = in->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      mesh.triangles.push_back(
-          {offset + face.mIndices[0], offset + face.mIndices[1], offset + face.mIndices[2]});
-    }
-  }
-  if (mesh.triangles.empty())
-    return fail(ErrorCode::FormatError,
-                what + ": mesh '" + path.string() + "' holds no triangles; export a surface mesh");
+  mesh.vertices.reserve(soup->vertices.size());
+  for (const auto& v : soup->vertices) mesh.vertices.push_back(v.cast<float>());
+  mesh.triangles = std::move(soup->triangles);
   return mesh;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// Reads CAD meshes (STL, OBJ, PLY and whatever else assimp reads) into a triangle soup in metres.
+// The part and environment meshes as the renderer and physics use them (float vertices, metres),
+// read by the engine's mesh loader (engine/geometry/mesh_loader.hpp).
 
 #include <filesystem>
 #include <string>

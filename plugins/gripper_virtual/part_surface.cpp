@@ -4,37 +4,9 @@
 
 #include <Eigen/Geometry>
 
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-#include <assimp/Importer.hpp>
+#include "engine/geometry/mesh_loader.hpp"
 
 namespace pdk::plugins {
-
-namespace {
-
-void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, double scale,
-             std::vector<Eigen::Vector3d>& vertices,
-             std::vector<std::array<std::uint32_t, 3>>& triangles) {
-  const aiMatrix4x4 transform = parent * node->mTransformation;
-  for (unsigned m = 0; m < node->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
-    const auto base = static_cast<std::uint32_t>(vertices.size());
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D p = transform * mesh->mVertices[v];
-      vertices.emplace_back(p.x * scale, p.y * scale, p.z * scale);
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      triangles.push_back(
-          {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
-    }
-  }
-  for (unsigned c = 0; c < node->mNumChildren; ++c)
-    collect(scene, node->mChildren[c], transform, scale, vertices, triangles);
-}
-
-}  // namespace
 
 Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                        const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
@@ -60,21 +32,9 @@ Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Ve
 
 Result<PartSurface> PartSurface::load(const std::filesystem::path& file, double scale,
                                       const std::string& what) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    return fail(ErrorCode::NotFound, what + ": mesh file " + file.string() + " not found");
-  Assimp::Importer importer;
-  const aiScene* scene =
-      importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (!scene || !scene->mRootNode)
-    return fail(ErrorCode::FormatError,
-                what + ": cannot read mesh " + file.string() + ": " + importer.GetErrorString());
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<std::array<std::uint32_t, 3>> triangles;
-  collect(scene, scene->mRootNode, aiMatrix4x4(), scale, vertices, triangles);
-  if (triangles.empty())
-    return fail(ErrorCode::FormatError, what + ": mesh " + file.string() + " has no triangles");
-  return fromTriangles(std::move(vertices), std::move(triangles));
+  auto soup = geometry::loadTriangleMesh(file, scale, what);
+  if (!soup) return std::unexpected(soup.error());
+  return fromTriangles(std::move(soup->vertices), std::move(soup->triangles));
 }
 
 PartSurface PartSurface::fromTriangles(std::vector<Eigen::Vector3d> vertices,

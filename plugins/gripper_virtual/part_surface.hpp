@@ -24,7 +24,7 @@ struct SurfaceHit {
 /// A closed (or at least consistently wound) triangle mesh in metres.
 class PartSurface {
  public:
-  /// Reads a mesh with assimp and scales it to metres. Normals are flipped when the mesh is wound
+  /// Reads a mesh (engine/geometry/mesh_loader.hpp) and scales it to metres. Normals are flipped when the mesh is wound
   /// inside-out (negative signed volume). NotFound / FormatError name `what` and the file.
   static Result<PartSurface> load(const std::filesystem::path& file, double scale,
                                   const std::string& what);

@@ -2,8 +2,6 @@
 
 #include <map>
 
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -11,7 +9,8 @@
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
-#include <assimp/Importer.hpp>
+
+#include "engine/geometry/mesh_loader.hpp"
 
 namespace fs = std::filesystem;
 
@@ -22,28 +21,6 @@ namespace {
 using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
 using Mesh = fcl::BVHModel<fcl::OBBRSSd>;
 
-void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent,
-             const Eigen::Vector3d& scale, std::vector<fcl::Vector3d>& points,
-             std::vector<fcl::Triangle>& triangles) {
-  const aiMatrix4x4 transform = parent * node->mTransformation;
-  for (unsigned m = 0; m < node->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
-    const auto base = points.size();
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D p = transform * mesh->mVertices[v];
-      points.emplace_back(p.x * scale.x(), p.y * scale.y(), p.z * scale.z());
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices == 3)
-        triangles.emplace_back(base + face.mIndices[0], base + face.mIndices[1],
-                               base + face.mIndices[2]);
-    }
-  }
-  for (unsigned c = 0; c < node->mNumChildren; ++c)
-    collect(scene, node->mChildren[c], transform, scale, points, triangles);
-}
-
 /// Meshes read once per file and scale.
 class MeshCache {
  public:
@@ -52,20 +29,12 @@ class MeshCache {
     const auto key =
         std::make_pair(file.string(), std::make_tuple(scale.x(), scale.y(), scale.z()));
     if (auto it = cache_.find(key); it != cache_.end()) return it->second;
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec))
-      return fail(ErrorCode::NotFound, what + ": mesh " + file.string() + " not found");
-    Assimp::Importer importer;
-    const aiScene* scene =
-        importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-    if (!scene || !scene->mRootNode)
-      return fail(ErrorCode::FormatError,
-                  what + ": cannot read mesh " + file.string() + ": " + importer.GetErrorString());
-    std::vector<fcl::Vector3d> points;
+    auto soup = geometry::loadTriangleMesh(file, scale, what);
+    if (!soup) return std::unexpected(soup.error());
+    std::vector<fcl::Vector3d> points(soup->vertices.begin(), soup->vertices.end());
     std::vector<fcl::Triangle> triangles;
-    collect(scene, scene->mRootNode, aiMatrix4x4(), scale, points, triangles);
-    if (triangles.empty())
-      return fail(ErrorCode::FormatError, what + ": mesh " + file.string() + " has no triangles");
+    triangles.reserve(soup->triangles.size());
+    for (const auto& t : soup->triangles) triangles.emplace_back(t[0], t[1], t[2]);
     auto mesh = std::make_shared<Mesh>();
     mesh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
     mesh->addSubModel(points, triangles);

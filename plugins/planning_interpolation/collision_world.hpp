@@ -37,7 +37,7 @@ struct CollisionWorldOptions {
   bool toolAsCylinder = false;  ///< a cylinder of the cup radius instead of the tool mesh
 };
 
-/// Collision queries for one robot in one cell. Building it loads meshes (assimp); a query is
+/// Collision queries for one robot in one cell. Building it loads meshes (engine/geometry); a query is
 /// thread-compatible: one world per planner instance.
 class CollisionWorld {
  public:
