@@ -322,49 +322,39 @@ Result<LengthUnit> lengthUnitFromString(const std::string& text) {
               "unknown length unit '" + text + "': use \"m\" (metres) or \"mm\" (millimetres)");
 }
 
-Result<PointCloud> readPcd(const fs::path& path, const CloudReadOptions& options) {
-  if (auto status = checkReadable(path); !status) return std::unexpected(status.error());
-  if (auto status = checkPcdHeader(path); !status) return std::unexpected(status.error());
+/// Reads `path` with one of PCL's readers (PCDReader, PLYReader) into a cloud; `format` and
+/// `remedy` go into the error a reader failure gives.
+template <class Reader>
+Result<PointCloud> readWith(const fs::path& path, const CloudReadOptions& options,
+                            const std::string& format, const std::string& remedy) {
   pcl::PCLPointCloud2 blob;
   try {
     QuietPcl quiet;
-    pcl::PCDReader reader;
+    Reader reader;
     Eigen::Vector4f origin;
     Eigen::Quaternionf orientation;
     int version = 0;
     const int rc = reader.read(path.string(), blob, origin, orientation, version);
     if (rc < 0)
       return fail(ErrorCode::FormatError,
-                  "'" + path.string() +
-                      "' is not a readable PCD file (malformed header or truncated data); "
-                      "re-record or re-export it");
+                  "'" + path.string() + "' is not a readable " + format +
+                      " file (malformed header or truncated data); " + remedy);
   } catch (const std::exception& e) {
     return fail(ErrorCode::FormatError,
-                "'" + path.string() + "' is not a readable PCD file: " + e.what());
+                "'" + path.string() + "' is not a readable " + format + " file: " + e.what());
   }
   return fromBlob(blob, path, options);
 }
 
+Result<PointCloud> readPcd(const fs::path& path, const CloudReadOptions& options) {
+  if (auto status = checkReadable(path); !status) return std::unexpected(status.error());
+  if (auto status = checkPcdHeader(path); !status) return std::unexpected(status.error());
+  return readWith<pcl::PCDReader>(path, options, "PCD", "re-record or re-export it");
+}
+
 Result<PointCloud> readPly(const fs::path& path, const CloudReadOptions& options) {
   if (auto status = checkReadable(path); !status) return std::unexpected(status.error());
-  pcl::PCLPointCloud2 blob;
-  try {
-    QuietPcl quiet;
-    pcl::PLYReader reader;
-    Eigen::Vector4f origin;
-    Eigen::Quaternionf orientation;
-    int version = 0;
-    const int rc = reader.read(path.string(), blob, origin, orientation, version);
-    if (rc < 0)
-      return fail(ErrorCode::FormatError,
-                  "'" + path.string() +
-                      "' is not a readable PLY file (malformed header or truncated data); "
-                      "re-export it");
-  } catch (const std::exception& e) {
-    return fail(ErrorCode::FormatError,
-                "'" + path.string() + "' is not a readable PLY file: " + e.what());
-  }
-  return fromBlob(blob, path, options);
+  return readWith<pcl::PLYReader>(path, options, "PLY", "re-export it");
 }
 
 Result<PointCloud> readCloud(const fs::path& path, const CloudReadOptions& options) {
