@@ -28,8 +28,11 @@ btTransform toBullet(const Pose& pose) {
 Pose fromBullet(const btTransform& transform) {
   Pose pose = Pose::Identity();
   const btMatrix3x3& r = transform.getBasis();
+  Eigen::Matrix3d rotation;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) pose.linear()(i, j) = r[i][j];
+    for (int j = 0; j < 3; ++j) rotation(i, j) = r[i][j];
+  // Bullet works in single precision; re-orthonormalize so poses are rigid in double precision.
+  pose.linear() = Eigen::Quaterniond(rotation).normalized().toRotationMatrix();
   const btVector3& t = transform.getOrigin();
   pose.translation() = Eigen::Vector3d(t.x(), t.y(), t.z()) / kScale;
   return pose;

@@ -179,7 +179,8 @@ std::string VirtualGripper::toolName() const {
 }
 
 bool VirtualGripper::simulatesContact() const {
-  return simulation_ && surface_ && simulation_->tcpPose() && !simulation_->parts().empty();
+  // A pile that was set (even to empty) is simulated; one never set means no virtual camera.
+  return simulation_ && surface_ && simulation_->tcpPose() && simulation_->pileVersion() > 0;
 }
 
 ToolState VirtualGripper::currentState() const {
