@@ -12,3 +12,30 @@ if(TARGET pdk_capture_virtual_core)
   pdk_benchmark(bench_frame_generation frame_generation_bench.cpp)
   target_link_libraries(bench_frame_generation PRIVATE pdk_capture_virtual_core)
 endif()
+
+# The monitor's 3D twin: fps with a 300k-point cloud and the robot (plain executable: it needs a
+# QApplication and OpenGL, run it under xvfb-run).
+if(TARGET pdk_gui_view)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGLWidgets)
+  add_executable(monitor_render_bench monitor_render_bench.cpp)
+  target_link_libraries(monitor_render_bench PRIVATE pdk_gui_view Qt6::Gui)
+  target_compile_definitions(monitor_render_bench PRIVATE
+    PDK_DEMO_ARCHIVE="${CMAKE_BINARY_DIR}/resources/cells/demo.pdk")
+endif()
+
+if(TARGET pdk_localization_ppf_core AND TARGET pdk_evaluation)
+  pdk_benchmark(bench_ppf_probe ppf_probe.cpp)
+  target_link_libraries(bench_ppf_probe PRIVATE pdk_localization_ppf_core pdk_evaluation)
+endif()
+
+# Planning: OMPLPlanner against stock OMPL RRTConnect with the same FCL world (a timed CLI).
+if(TARGET pdk_planning_ompl_core)
+  find_package(ompl REQUIRED)
+  find_package(orocos_kdl REQUIRED)
+  add_executable(planning_bench planning_bench.cpp)
+  target_include_directories(planning_bench SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  # KDL before libompl: see plugins/planning_ompl/CMakeLists.txt (Eigen symbol interposition).
+  target_link_libraries(planning_bench PRIVATE -Wl,--no-as-needed ${orocos_kdl_LIBRARIES}
+    -Wl,--as-needed pdk_planning_ompl_core ${OMPL_LIBRARIES})
+  target_compile_definitions(planning_bench PRIVATE PDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

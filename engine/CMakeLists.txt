@@ -12,6 +12,10 @@ add_library(pdk_engine SHARED
   core/json_io.cpp
   core/text.cpp
   geometry/mesh_loader.cpp
+  grasping/grasp_candidates.cpp
+  grasping/pick_order.cpp
+  grasping/scene_cloud.cpp
+  grasping/tool_clearance.cpp
   params/schema.cpp
   services/service.cpp
   plugin/registry.cpp
@@ -62,6 +66,14 @@ target_sources(pdk_engine PRIVATE
 target_include_directories(pdk_engine PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(pdk_engine PRIVATE PkgConfig::URDFDOM ${orocos_kdl_LIBRARIES})
 
+# Collision checking (FCL, built with octomap) and motion timing; FCL stays private.
+find_package(fcl REQUIRED)
+target_sources(pdk_engine PRIVATE
+  collision/collision_world.cpp
+  collision/self_collision_matrix.cpp
+  motion/time_parameterization.cpp)
+target_link_libraries(pdk_engine PRIVATE fcl)
+
 # Unit tests live next to the module they test: engine/<module>/test/*_test.cpp.
 if(PDK_BUILD_TESTS)
   include(GoogleTest)
@@ -76,7 +88,7 @@ if(PDK_BUILD_TESTS)
   pdk_engine_test(test_archive archive/test/archive_test.cpp)
   target_link_libraries(test_archive PRIVATE libzip::zip)
   target_compile_definitions(test_archive PRIVATE PDK_STATIC_PLUGIN)
-  pdk_engine_test(test_cell cell/test/cell_json_test.cpp)
+  pdk_engine_test(test_cell cell/test/cell_json_test.cpp cell/test/grasp_point_json_test.cpp)
   pdk_engine_test(test_pipeline pipeline/test/runner_test.cpp)
   target_compile_definitions(test_pipeline PRIVATE PDK_STATIC_PLUGIN)
 
@@ -92,8 +104,12 @@ if(PDK_BUILD_TESTS)
   add_dependencies(test_plugin_registry pdk_test_plugins)
 
   # Robot model tests; assimp only to check that the test meshes are valid files.
-  pdk_engine_test(test_robot_model robot/test/robot_model_test.cpp robot/test/ik_test.cpp)
+  pdk_engine_test(test_robot_model robot/test/robot_model_test.cpp robot/test/ik_test.cpp
+    robot/test/link_meshes_test.cpp)
   target_link_libraries(test_robot_model PRIVATE assimp::assimp)
+
+  pdk_engine_test(test_collision collision/test/collision_world_test.cpp)
+  pdk_engine_test(test_motion motion/test/time_parameterization_test.cpp)
 endif()
 
 # pdk_io: clouds, images, recorded frames and datasets (PCL and OpenCV kept private there).

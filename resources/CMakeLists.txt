@@ -4,7 +4,7 @@ set(PDK_DEMO_ARCHIVE ${CMAKE_BINARY_DIR}/resources/cells/demo.pdk CACHE INTERNAL
 # The manifest records the versions of the plugins the demo pipeline uses, so they build first.
 set(demo_plugins)
 foreach(plugin pdk_capture_virtual pdk_localization_virtual pdk_grasping_virtual
-               pdk_planning_interpolation pdk_robot_virtual pdk_gripper_virtual)
+               pdk_planning_interpolation pdk_planning_ompl pdk_robot_virtual pdk_gripper_virtual)
   if(TARGET ${plugin})
     list(APPEND demo_plugins ${plugin})
   endif()

@@ -15,6 +15,11 @@ done
 "$root/scripts/build.sh"
 archive="$build/resources/cells/demo.pdk"
 if [ "$headless" -eq 0 ] && [ -x "$build/bin/pdk-monitor" ]; then
+  # The monitor runs the demo until the bin is empty; without a display it renders into Xvfb
+  # (software OpenGL) and quits when the run ends.
+  if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ]; then
+    exec xvfb-run -a -s "-screen 0 1920x1080x24" "$build/bin/pdk-monitor" "$archive" --exit-when-done
+  fi
   exec "$build/bin/pdk-monitor" "$archive"
 fi
 exec "$build/bin/pdk" run "$archive" --cycles 0 --report "$build/demo-report.json"

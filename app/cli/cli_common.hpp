@@ -50,5 +50,9 @@ void addPackCommand(CLI::App& app, CommonOptions& options);
 void addUnpackCommand(CLI::App& app, CommonOptions& options);
 void addRunCommand(CLI::App& app, CommonOptions& options);
 void addDatasetCommand(CLI::App& app, CommonOptions& options);
+void addEvalCommand(CLI::App& app, CommonOptions& options);
+void addLocalizeCommand(CLI::App& app, CommonOptions& options);
+void addReachCommand(CLI::App& app, CommonOptions& options);
+void addSweepCommand(CLI::App& app, CommonOptions& options);
 
 }  // namespace pdk::cli

@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", options.quiet, "Print only results and errors");
 
   for (CommandAdder add : {&addPluginsCommand, &addValidateCommand, &addPackCommand,
-                           &addUnpackCommand, &addRunCommand, &addDatasetCommand})
+                           &addUnpackCommand, &addRunCommand, &addDatasetCommand, &addEvalCommand,
+                           &addLocalizeCommand, &addReachCommand, &addSweepCommand})
     add(app, options);
 
   try {

@@ -2,10 +2,12 @@
 // The cell model: everything physical about a picking cell, as stored in cell.json.
 
 #include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "engine/core/camera.hpp"
 #include "engine/core/pose.hpp"
@@ -28,13 +30,41 @@ struct Bin {
   double floorThickness = 0.01;
 };
 
+/// How the robot base is mounted. Anything but Custom is checked against the base pose.
+enum class Mounting {
+  Custom,   ///< any base pose
+  Floor,    ///< base +Z up
+  Ceiling,  ///< base +Z down (hanging)
+  Wall      ///< base +Z horizontal
+};
+
 /// The robot arm and where it stands.
 struct Robot {
   std::string urdf;                  ///< URDF path relative to the data folder
   std::string baseLink;              ///< first link of the planning chain (empty: URDF root)
   std::string tipLink;               ///< flange link the tool is mounted on
   Pose basePose = Pose::Identity();  ///< world pose of the base link (floor, wall, ceiling)
+  Mounting mounting = Mounting::Custom;
+  /// Folders that hold URDF packages (`package://NAME/...` is looked up in DIR/NAME), relative to
+  /// the data folder unless absolute; searched before $PDK_PACKAGE_PATH.
+  std::vector<std::string> packagePaths;
 };
+
+/// A base pose for a mounting at `position`: floor (turned `yaw` about world Z), ceiling (the
+/// same turned upside down about the base X axis) or wall (base +Z horizontal, pointing along
+/// world direction `yaw`). Custom and Floor give the same pose.
+inline Pose mountedBasePose(Mounting mounting, const Eigen::Vector3d& position, double yaw) {
+  Pose pose = Pose::Identity();
+  pose.translation() = position;
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  if (mounting == Mounting::Ceiling)
+    pose.linear() = turn * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  else if (mounting == Mounting::Wall)
+    pose.linear() = turn * Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  else
+    pose.linear() = turn;
+  return pose;
+}
 
 /// Kinds of end-effector.
 enum class ToolKind { Vacuum, Magnet, ParallelJaw };
@@ -61,12 +91,19 @@ struct Camera {
 
 /// A place on the part where the tool may grip.
 struct GraspPoint {
+  std::string name;  ///< for the user and logs; may be empty
   /// Pose in the part frame; the TCP goes here with its +Z axis along `pose`'s +Z (into the part).
+  /// In cell.json either "pose", or "position" and "approach" (the +Z direction, part frame).
   Pose pose = Pose::Identity();
   double approachDistance = 0.08;  ///< pre-pick offset along -Z, m
-  double tiltTolerance = 0.0;      ///< rad the approach may tilt away from the part normal
-  double rotationTolerance = 0.0;  ///< rad of free rotation about the approach axis
+  double tiltTolerance = 0.0;      ///< rad the approach may tilt away from the part normal, [0, pi/2]
+  double rotationTolerance = 0.0;  ///< rad of free rotation about the approach axis, [0, pi]
   int priority = 0;                ///< higher first
+
+  /// Position of the grasp point in the part frame.
+  Eigen::Vector3d position() const { return pose.translation(); }
+  /// Unit approach direction (the TCP's +Z, into the part) in the part frame.
+  Eigen::Vector3d approach() const { return pose.linear().col(2); }
 };
 
 /// Rotational symmetry of a part about its model z axis.
@@ -100,5 +137,6 @@ struct Cell {
 };
 
 std::string_view toString(ToolKind kind);
+std::string_view toString(Mounting mounting);
 
 }  // namespace pdk::cell

@@ -1,5 +1,9 @@
 #include "engine/cell/cell_json.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include "engine/core/json_io.hpp"
 
 namespace pdk::cell {
@@ -17,7 +21,78 @@ std::string_view toString(ToolKind kind) {
   return "vacuum";
 }
 
+std::string_view toString(Mounting mounting) {
+  switch (mounting) {
+    case Mounting::Custom: return "custom";
+    case Mounting::Floor: return "floor";
+    case Mounting::Ceiling: return "ceiling";
+    case Mounting::Wall: return "wall";
+  }
+  return "custom";
+}
+
 namespace {
+
+constexpr double kMountingToleranceDeg = 5.0;
+
+Mounting mountingFrom(Reader r) {
+  const auto s = r.string("custom");
+  for (auto m : {Mounting::Custom, Mounting::Floor, Mounting::Ceiling, Mounting::Wall})
+    if (toString(m) == s) return m;
+  r.error("'" + s + "' is not one of: custom, floor, ceiling, wall");
+  return Mounting::Custom;
+}
+
+/// Checks that the base pose fits the declared mounting, within a few degrees.
+void checkMounting(Reader r, Mounting mounting, const Pose& basePose) {
+  const double up = basePose.linear().col(2).dot(Eigen::Vector3d::UnitZ());
+  const double angle = std::acos(std::clamp(up, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  const double tol = kMountingToleranceDeg;
+  const std::string actual = " (base_pose's z axis is " +
+                             std::to_string(static_cast<int>(std::round(angle))) +
+                             " deg from world +Z)";
+  if (mounting == Mounting::Floor && angle > tol)
+    r.error("'floor' needs base_pose's z axis pointing up" + actual +
+            "; fix base_pose.rpy or set mounting to 'custom'");
+  else if (mounting == Mounting::Ceiling && angle < 180.0 - tol)
+    r.error("'ceiling' needs base_pose's z axis pointing down" + actual +
+            "; use rpy [3.14159, 0, yaw] or set mounting to 'custom'");
+  else if (mounting == Mounting::Wall && std::abs(angle - 90.0) > tol)
+    r.error("'wall' needs base_pose's z axis horizontal" + actual +
+            "; use rpy [0, 1.5708, yaw] or set mounting to 'custom'");
+}
+
+/// A grasp point as "pose", or as "position" plus "approach" (TCP +Z in the part frame).
+Pose graspPoseFrom(Reader g) {
+  const bool hasPose = g.has("pose");
+  const bool hasApproach = g.has("approach") || g.has("position");
+  if (hasPose && hasApproach) {
+    g.error("give either 'pose' or 'position' and 'approach', not both");
+    return Pose::Identity();
+  }
+  if (hasPose) return g.at("pose").pose();
+  if (!hasApproach) {
+    g.error("needs 'pose', or 'position' and 'approach'");
+    return Pose::Identity();
+  }
+  Pose pose = Pose::Identity();
+  pose.translation() = g.at("position").vec3();
+  auto approachReader = g.at("approach");
+  const Eigen::Vector3d approach = approachReader.vec3(Eigen::Vector3d::UnitZ());
+  if (approach.norm() < 1e-9) {
+    approachReader.error("must not be the zero vector");
+    return pose;
+  }
+  const Eigen::Vector3d z = approach.normalized();
+  // The TCP x axis: the part's x axis made orthogonal to z (its y axis when x is along z).
+  Eigen::Vector3d x = Eigen::Vector3d::UnitX() - z * z.x();
+  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY() - z * z.y();
+  x.normalize();
+  pose.linear().col(0) = x;
+  pose.linear().col(1) = z.cross(x);
+  pose.linear().col(2) = z;
+  return pose;
+}
 
 ToolKind toolKindFrom(Reader r) {
   const auto s = r.string("vacuum");
@@ -73,6 +148,12 @@ Result<Cell> cellFromJson(const Json& json) {
     c.robot.baseLink = robot.optional("base_link").string();
     c.robot.tipLink = robot.at("tip_link").string();
     c.robot.basePose = robot.optional("base_pose").pose();
+    c.robot.mounting = mountingFrom(robot.optional("mounting"));
+    checkMounting(robot.optional("mounting"), c.robot.mounting, c.robot.basePose);
+    for (auto dir : robot.optional("package_paths").elements()) {
+      c.robot.packagePaths.push_back(dir.string());
+      if (c.robot.packagePaths.back().empty()) dir.error("must be a folder name");
+    }
   }
 
   auto tool = root.at("tool");
@@ -102,10 +183,18 @@ Result<Cell> cellFromJson(const Json& json) {
   c.part.symmetry.continuous = symmetry.optional("continuous").boolean(false);
   for (auto g : part.optional("grasp_points").elements()) {
     GraspPoint gp;
-    gp.pose = g.at("pose").pose();
+    gp.name = g.optional("name").string();
+    gp.pose = graspPoseFrom(g);
     gp.approachDistance = g.optional("approach_distance").positive(0.08);
     gp.tiltTolerance = g.optional("tilt_tolerance").number(0);
+    // Values rounded up in the file (3.1416 for pi) are accepted and clamped.
+    if (gp.tiltTolerance < 0 || gp.tiltTolerance > std::numbers::pi / 2 + 1e-3)
+      g.at("tilt_tolerance").error("must be within [0, pi/2] rad (0 to 90 deg)");
+    gp.tiltTolerance = std::min(gp.tiltTolerance, std::numbers::pi / 2);
     gp.rotationTolerance = g.optional("rotation_tolerance").number(0);
+    if (gp.rotationTolerance < 0 || gp.rotationTolerance > std::numbers::pi + 1e-3)
+      g.at("rotation_tolerance").error("must be within [0, pi] rad (0 to 180 deg)");
+    gp.rotationTolerance = std::min(gp.rotationTolerance, std::numbers::pi);
     gp.priority = g.optional("priority").integer(0);
     c.part.graspPoints.push_back(gp);
   }
@@ -130,7 +219,8 @@ Json toJson(const Cell& c) {
     env.push_back({{"name", m.name}, {"mesh", m.mesh}, {"pose", toJson(m.pose)}, {"scale", m.scale}});
   Json grasps = Json::array();
   for (const auto& g : c.part.graspPoints)
-    grasps.push_back({{"pose", toJson(g.pose)},
+    grasps.push_back({{"name", g.name},
+                      {"pose", toJson(g.pose)},
                       {"approach_distance", g.approachDistance},
                       {"tilt_tolerance", g.tiltTolerance},
                       {"rotation_tolerance", g.rotationTolerance},
@@ -175,7 +265,9 @@ Json toJson(const Cell& c) {
     j["robot"] = {{"urdf", c.robot.urdf},
                   {"base_link", c.robot.baseLink},
                   {"tip_link", c.robot.tipLink},
-                  {"base_pose", toJson(c.robot.basePose)}};
+                  {"base_pose", toJson(c.robot.basePose)},
+                  {"mounting", std::string(toString(c.robot.mounting))},
+                  {"package_paths", c.robot.packagePaths}};
   return j;
 }
 

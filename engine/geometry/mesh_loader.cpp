@@ -28,6 +28,9 @@ Result<TriangleSoup> loadTriangleMesh(const std::filesystem::path& path,
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
                                   aiComponent_COLORS | aiComponent_TEXCOORDS);
+  // COLLADA files keep their own axes, as in ROS (RViz, MoveIt): assimp would otherwise turn a
+  // Z_UP file onto Y up, and a robot's DAE links would no longer match their STL twins.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene =
       importer.ReadFile(path.string(), aiProcess_RemoveComponent | aiProcess_Triangulate |
                                            aiProcess_JoinIdenticalVertices |

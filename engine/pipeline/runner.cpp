@@ -231,6 +231,11 @@ Status PipelineRunner::reset() {
   return {};
 }
 
+Status PipelineRunner::setSpeedOverride(double percent) {
+  if (!robot_) return fail(ErrorCode::NotConnected, "no pipeline is loaded; load one before setting the speed");
+  return robot_->setSpeedOverride(percent);
+}
+
 bool PipelineRunner::waitIfPaused() {
   std::unique_lock lock(pauseMutex_);
   pauseChanged_.wait(lock, [&] { return !pauseRequested_.load() || stopSource_.stop_requested(); });

@@ -56,6 +56,9 @@ class PipelineRunner {
   void emergencyStop();
   /// Leaves Faulted (after an emergency stop or a fault) so the run can start again.
   Status reset();
+  /// Speed override in percent (1..100) for the motions that follow; any thread (the monitor's
+  /// slider). NotConnected before load().
+  Status setSpeedOverride(double percent);
 
   CycleState state() const { return state_.load(); }
   /// Adds an observer; call before running.

@@ -15,6 +15,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/core/pose.hpp"
+#include "engine/geometry/mesh_loader.hpp"
 
 namespace pdk::robot {
 
@@ -48,6 +49,10 @@ struct Geometry {
   double radius = 0;                    ///< cylinder and sphere
   double length = 0;                    ///< cylinder, along its z axis, centred on its origin
   std::optional<Eigen::Vector4d> rgba;  ///< visual colour from the URDF material, if any
+  /// The mesh's triangles in metres (`scale` already applied), in the geometry frame: place them
+  /// with link pose * origin. Null for primitives and when meshes were not loaded
+  /// (UrdfOptions::loadMeshes). Geometries naming the same file and scale share one soup.
+  std::shared_ptr<const geometry::TriangleSoup> mesh;
 };
 
 /// A rigid body of the robot.

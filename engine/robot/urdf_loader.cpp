@@ -1,5 +1,6 @@
 #include "engine/robot/urdf_loader.hpp"
 
+#include <array>
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
@@ -43,9 +44,14 @@ bool startsWith(const std::string& s, std::string_view prefix) {
   return s.size() >= prefix.size() && s.compare(0, prefix.size(), prefix) == 0;
 }
 
+/// Meshes read so far by one parse, keyed by file and scale, so visual and collision elements
+/// naming the same file share one triangle soup.
+using MeshCache = std::map<std::pair<std::string, std::array<double, 3>>,
+                           std::shared_ptr<const geometry::TriangleSoup>>;
+
 Result<Geometry> toGeometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin,
                             const fs::path& urdfDir, const UrdfOptions& options,
-                            const std::string& where) {
+                            const std::string& where, MeshCache& cache) {
   Geometry out;
   out.origin = toPose(origin);
   if (!g) return fail(ErrorCode::FormatError, where + " has no geometry");
@@ -78,6 +84,21 @@ Result<Geometry> toGeometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& 
         out.meshFile = *file;
       else if (options.requireMeshes)
         return fail(file.error().code, where + ": " + file.error().message);
+      if (file && options.loadMeshes) {
+        const auto key = std::make_pair(file->string(),
+                                        std::array{out.scale.x(), out.scale.y(), out.scale.z()});
+        if (auto it = cache.find(key); it != cache.end()) {
+          out.mesh = it->second;
+        } else {
+          auto soup = geometry::loadTriangleMesh(*file, out.scale, where + " mesh '" + m.filename + "'");
+          if (soup) {
+            out.mesh = std::make_shared<const geometry::TriangleSoup>(std::move(*soup));
+            cache.emplace(key, out.mesh);
+          } else if (options.requireMeshes) {
+            return std::unexpected(soup.error());
+          }
+        }
+      }
       break;
     }
   }
@@ -183,6 +204,7 @@ Result<RobotDescription> parseUrdf(const std::string& xml, const fs::path& urdfD
 
   RobotDescription out;
   out.name = model->getName();
+  MeshCache meshes;
   // Links and joints in depth-first tree order from the root, parents before children.
   std::vector<urdf::LinkConstSharedPtr> open{model->getRoot()};
   while (!open.empty()) {
@@ -194,7 +216,7 @@ Result<RobotDescription> parseUrdf(const std::string& xml, const fs::path& urdfD
     for (const auto& v : link->visual_array) {
       if (!v) continue;
       auto g =
-          toGeometry(v->geometry, v->origin, urdfDir, options, "visual of link '" + l.name + "'");
+          toGeometry(v->geometry, v->origin, urdfDir, options, "visual of link '" + l.name + "'", meshes);
       if (!g) return std::unexpected(g.error());
       if (v->material)
         g->rgba = Eigen::Vector4d(v->material->color.r, v->material->color.g, v->material->color.b,
@@ -204,7 +226,7 @@ Result<RobotDescription> parseUrdf(const std::string& xml, const fs::path& urdfD
     for (const auto& c : link->collision_array) {
       if (!c) continue;
       auto g = toGeometry(c->geometry, c->origin, urdfDir, options,
-                          "collision of link '" + l.name + "'");
+                          "collision of link '" + l.name + "'", meshes);
       if (!g) return std::unexpected(g.error());
       l.collisions.push_back(std::move(*g));
     }
@@ -280,6 +302,10 @@ Result<std::shared_ptr<RobotModel>> loadRobotModel(const cell::Cell& cell, const
                                          file.string() + "; check cell.robot.urdf");
   UrdfOptions options;
   options.packages = packages;
+  for (const auto& dir : cell.robot.packagePaths) {
+    const fs::path path(dir);
+    options.packages.searchDirs.push_back(path.is_absolute() ? path : dataDir / path);
+  }
   options.packages.searchDirs.push_back(dataDir);
   options.packages.searchDirs.push_back(dataDir / "models");
   for (auto& d : packageSearchDirsFromEnvironment()) options.packages.searchDirs.push_back(d);

@@ -36,6 +36,9 @@ struct UrdfOptions {
   double defaultVelocity = 1.0;
   /// When false a mesh that cannot be found is kept with an empty meshFile instead of failing.
   bool requireMeshes = true;
+  /// Reads every resolved mesh (engine/geometry/mesh_loader) into Geometry::mesh. A mesh that
+  /// cannot be read is a FormatError (or left null when requireMeshes is false).
+  bool loadMeshes = true;
 };
 
 /// Resolves a URDF mesh file name: `package://NAME/rest` through `packages` (explicit folders,
@@ -64,8 +67,9 @@ std::vector<std::filesystem::path> packageSearchDirsFromEnvironment();
 
 /// The robot of a cell: its URDF (cell.robot.urdf, relative to `dataDir`), chain
 /// cell.robot.baseLink -> tipLink, placed at cell.robot.basePose, with the tool's TCP
-/// (cell.tool.flangeFromTcp). Packages are searched in `packages`, then in `dataDir`,
-/// `dataDir`/models and the environment's package paths. NotFound when the cell has no URDF.
+/// (cell.tool.flangeFromTcp). Packages are searched in `packages`, then in the cell's
+/// cell.robot.packagePaths (relative to `dataDir` unless absolute), `dataDir`, `dataDir`/models
+/// and the environment's package paths. NotFound when the cell has no URDF.
 Result<std::shared_ptr<RobotModel>> loadRobotModel(const cell::Cell& cell,
                                                    const std::filesystem::path& dataDir,
                                                    const PackagePaths& packages = {});

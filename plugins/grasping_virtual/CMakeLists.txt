@@ -1,6 +1,6 @@
 # VirtualGrasping: grasps from the grasp points the integrator placed on the part, checked
 # against the bin walls and the scene cloud, ordered by a selectable pick strategy.
-add_library(pdk_grasping_virtual_core STATIC grasp_point_grasping.cpp tool_clearance.cpp)
+add_library(pdk_grasping_virtual_core STATIC grasp_point_grasping.cpp)
 target_link_libraries(pdk_grasping_virtual_core PUBLIC pdk_engine)
 set_target_properties(pdk_grasping_virtual_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -13,12 +13,10 @@
 #include "engine/cell/cell.hpp"
 #include "engine/params/schema.hpp"
 #include "engine/services/grasping.hpp"
-#include "plugins/grasping_virtual/tool_clearance.hpp"
+#include "engine/grasping/pick_order.hpp"
+#include "engine/grasping/tool_clearance.hpp"
 
 namespace pdk::plugins {
-
-/// How grasps are ordered.
-enum class PickStrategy { HighestFirst, BestScore, ClosestToCenter, LeastTilted };
 
 class GraspPointGrasping : public Grasping {
  public:
@@ -37,8 +35,8 @@ class GraspPointGrasping : public Grasping {
   double strategyScore(const Grasp& grasp, const ObjectPose& object, double tilt) const;
 
   cell::Cell cell_;
-  ToolCylinder tool_;
-  PickStrategy strategy_ = PickStrategy::HighestFirst;
+  grasping::ToolCylinder tool_;
+  grasping::PickOrder strategy_ = grasping::PickOrder::HighestFirst;
   double maxApproachTilt_ = 0.7;  // rad from the vertical
   double padding_ = 0.005;
   double minScore_ = 0;

@@ -1,11 +1,9 @@
 # JointInterpolationPlanner: straight joint and TCP-line motions, collision-checked with FCL,
 # timed with a synchronised trapezoidal profile. The simple planner until a sampling one lands.
-find_package(fcl REQUIRED)
+# Collision checking and timing come from the engine (engine/collision, engine/motion).
 add_library(pdk_planning_interpolation_core STATIC
-  collision_world.cpp
-  time_parameterization.cpp
   joint_interpolation_planner.cpp)
-target_link_libraries(pdk_planning_interpolation_core PUBLIC pdk_engine PRIVATE fcl)
+target_link_libraries(pdk_planning_interpolation_core PUBLIC pdk_engine)
 set_target_properties(pdk_planning_interpolation_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(pdk_planning_interpolation_core PRIVATE -Wall -Wextra)
 

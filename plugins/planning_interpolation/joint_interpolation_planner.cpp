@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "engine/core/text.hpp"
-#include "plugins/planning_interpolation/time_parameterization.hpp"
+#include "engine/motion/time_parameterization.hpp"
 
 namespace pdk::plugins {
 
@@ -102,8 +102,8 @@ Status JointInterpolationPlanner::configure(const nlohmann::json& p,
   collisionStep_ = p.at("collision_step").get<double>();
   samplePeriod_ = p.at("sample_period").get<double>() * 1e-3;
   ikRestarts_ = p.at("ik_restarts").get<int>();
-  CollisionWorldOptions options;
-  options.margin = p.at("safety_margin").get<double>() * 1e-3;
+  collision::WorldOptions options;
+  options.padding = p.at("safety_margin").get<double>() * 1e-3;
   options.checkFloor = p.at("check_floor").get<bool>();
   options.checkRobotLinks = p.at("check_robot_links").get<bool>();
   options.toolAsCylinder = p.at("tool_as_cylinder").get<bool>();
@@ -278,12 +278,12 @@ Result<JointTrajectory> JointInterpolationPlanner::plan(const MotionRequest& req
   if (auto ok = checkPath(path, request, allowed, stop, deadline, request.budget); !ok)
     return std::unexpected(ok.error());
 
-  TimingLimits limits;
+  motion::TimingLimits limits;
   for (const auto& l : robot_->limits()) {
     limits.velocity.push_back(l.velocity * request.speedScale);
     limits.acceleration.push_back(l.acceleration * request.speedScale);
   }
-  auto trajectory = timeParameterize(path, limits, samplePeriod_);
+  auto trajectory = motion::timeParameterize(path, limits, samplePeriod_);
   if (!trajectory) return std::unexpected(trajectory.error());
   trajectory->jointNames = robot_->jointNames();
   return trajectory;

@@ -17,9 +17,12 @@
 #include "engine/params/schema.hpp"
 #include "engine/robot/robot_model.hpp"
 #include "engine/services/path_planning.hpp"
-#include "plugins/planning_interpolation/collision_world.hpp"
+#include "engine/collision/collision_world.hpp"
 
 namespace pdk::plugins {
+
+using collision::CollisionPair;
+using collision::CollisionWorld;
 
 class JointInterpolationPlanner : public PathPlanning {
  public:

@@ -9,3 +9,27 @@ add_test(NAME cli_archive
                  -DMAKE_CATALOGUE=$<TARGET_FILE:pdk_make_archive_catalogue>
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_archive
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_archive_cli.cmake)
+
+# `pdk reach` on the demo archive: table, CSV, PNG, determinism, typed errors.
+add_test(NAME cli_reach
+         COMMAND ${CMAKE_COMMAND}
+                 -DPDK=$<TARGET_FILE:pdk>
+                 -DARCHIVE=${PDK_DEMO_ARCHIVE}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_reach
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_reach_cli.cmake)
+
+# `pdk sweep`: a parameter sweep over a small dataset made by `pdk dataset`.
+add_executable(test_sweep_cli sweep_cli_test.cpp)
+target_link_libraries(test_sweep_cli PRIVATE GTest::gtest_main)
+target_compile_definitions(test_sweep_cli PRIVATE
+  PDK_CLI="$<TARGET_FILE:pdk>"
+  PDK_DEMO_ARCHIVE="${PDK_DEMO_ARCHIVE}"
+  PDK_PLUGIN_DIR="${PDK_BUILD_PLUGIN_DIR}")
+add_dependencies(test_sweep_cli pdk pdk_demo_archive)
+foreach(plugin pdk_capture_virtual pdk_localization_virtual)
+  if(TARGET ${plugin})
+    add_dependencies(test_sweep_cli ${plugin})
+  endif()
+endforeach()
+include(GoogleTest)
+gtest_discover_tests(test_sweep_cli DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -6,5 +6,6 @@ target_compile_definitions(test_conformance PRIVATE
   PDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PDK_BUILD_PLUGIN_DIR="${PDK_BUILD_PLUGIN_DIR}")
 add_dependencies(test_conformance pdk_capture_virtual pdk_capture_replay pdk_localization_virtual
-  pdk_grasping_virtual pdk_robot_virtual pdk_gripper_virtual)
+  pdk_grasping_virtual pdk_robot_virtual pdk_gripper_virtual pdk_localization_ppf
+  pdk_grasping_gripper)
 gtest_discover_tests(test_conformance DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

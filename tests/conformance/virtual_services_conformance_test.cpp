@@ -1,4 +1,5 @@
-// The virtual services of the tree against their services' conformance suites, in the demo cell.
+// The virtual services of the tree (and the real localizer and grasp planner that run in the
+// demo cell) against their services' conformance suites, in the demo cell.
 
 #include <unistd.h>
 
@@ -83,9 +84,13 @@ INSTANTIATE_TEST_SUITE_P(Virtual, Capture2DConformance,
                          ::testing::Values(inDemoCell("VirtualCapture"), replayOfRecordedFrames()),
                          SubjectName{});
 INSTANTIATE_TEST_SUITE_P(Virtual, LocalizationConformance,
-                         ::testing::Values(inDemoCell("VirtualLocalization")), SubjectName{});
+                         ::testing::Values(inDemoCell("VirtualLocalization"),
+                                           inDemoCell("PPFLocalization")),
+                         SubjectName{});
 INSTANTIATE_TEST_SUITE_P(Virtual, GraspingConformance,
-                         ::testing::Values(inDemoCell("VirtualGrasping")), SubjectName{});
+                         ::testing::Values(inDemoCell("VirtualGrasping"),
+                                           inDemoCell("PassiveGripperGrasping")),
+                         SubjectName{});
 INSTANTIATE_TEST_SUITE_P(Virtual, RobotControlConformance,
                          ::testing::Values(inDemoCell("VirtualRobotControl",
                                                       {{"real_time_factor", 1.0}})),

@@ -94,7 +94,7 @@ TEST(HatMesh, GraspPointsOfTheDemoCellLieOnItsCrown) {
   for (const auto* g : {&top, &inside}) {
     EXPECT_DOUBLE_EQ(g->approachDistance, 0.08);
     EXPECT_DOUBLE_EQ(g->tiltTolerance, 0.6);
-    EXPECT_DOUBLE_EQ(g->rotationTolerance, 3.1416);
+    EXPECT_DOUBLE_EQ(g->rotationTolerance, std::numbers::pi);  // 3.1416 in cell.json, clamped to pi
   }
   EXPECT_GT(top.priority, inside.priority);
 }

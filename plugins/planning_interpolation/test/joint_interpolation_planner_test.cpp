@@ -9,7 +9,7 @@
 #include "engine/plugin/registry.hpp"
 #include "engine/robot/urdf_loader.hpp"
 #include "engine/services/path_planning.hpp"
-#include "plugins/planning_interpolation/time_parameterization.hpp"
+#include "engine/motion/time_parameterization.hpp"
 
 namespace fs = std::filesystem;
 using namespace pdk;
@@ -139,12 +139,12 @@ TEST(JointInterpolationPlanner, LinearMotionIsAStraightTcpLine) {
     EXPECT_NEAR(tcp.y(), -0.05, 5e-4);
   }
   expectWithinVelocityLimits(*t, *f.model, 1.0);
-  plugins::TimingLimits limits;
+  motion::TimingLimits limits;
   for (const auto& l : f.model->limits()) {
     limits.velocity.push_back(l.velocity);
     limits.acceleration.push_back(l.acceleration);
   }
-  const auto [velocity, acceleration] = plugins::limitRatios(*t, limits);
+  const auto [velocity, acceleration] = motion::limitRatios(*t, limits);
   EXPECT_LE(velocity, 1.0 + 1e-6);
   EXPECT_LE(acceleration, 1.0 + 1e-6);
   // The same line with the goal given as joints.

@@ -1,14 +1,15 @@
 <?xml version="1.0"?>
-<!-- Redundant 7-axis test arm (alternating z / y axes), primitives only. -->
+<!-- Redundant 7-axis test arm (alternating z / y axes): primitive collision shapes, visual meshes
+     from the test_robot package in STL, COLLADA and OBJ. -->
 <robot name="seven_axis">
-  <link name="base_link"><collision><origin xyz="0 0 0.075"/><geometry><cylinder radius="0.1" length="0.15"/></geometry></collision></link>
+  <link name="base_link"><visual><geometry><mesh filename="package://test_robot/meshes/base.stl"/></geometry></visual><collision><origin xyz="0 0 0.075"/><geometry><cylinder radius="0.1" length="0.15"/></geometry></collision></link>
   <link name="link_1"><collision><origin xyz="0 0 0.1"/><geometry><cylinder radius="0.06" length="0.2"/></geometry></collision></link>
-  <link name="link_2"><collision><origin xyz="0 0 0.1"/><geometry><cylinder radius="0.06" length="0.2"/></geometry></collision></link>
+  <link name="link_2"><visual><geometry><mesh filename="package://test_robot/meshes/link_2.dae"/></geometry></visual><collision><origin xyz="0 0 0.1"/><geometry><cylinder radius="0.06" length="0.2"/></geometry></collision></link>
   <link name="link_3"><collision><origin xyz="0 0 0.1"/><geometry><cylinder radius="0.06" length="0.2"/></geometry></collision></link>
   <link name="link_4"><collision><origin xyz="0 0 0.1"/><geometry><cylinder radius="0.06" length="0.2"/></geometry></collision></link>
   <link name="link_5"><collision><origin xyz="0 0 0.1"/><geometry><cylinder radius="0.06" length="0.2"/></geometry></collision></link>
   <link name="link_6"><collision><origin xyz="0 0 0.1"/><geometry><cylinder radius="0.06" length="0.2"/></geometry></collision></link>
-  <link name="link_7"><collision><origin xyz="0 0 0.1"/><geometry><cylinder radius="0.06" length="0.2"/></geometry></collision></link>
+  <link name="link_7"><visual><origin xyz="0 0 0.02"/><geometry><mesh filename="package://test_robot/meshes/link_7.obj" scale="1 1 2"/></geometry></visual><collision><origin xyz="0 0 0.1"/><geometry><cylinder radius="0.06" length="0.2"/></geometry></collision></link>
   <link name="flange"/>
   <joint name="joint_1" type="revolute">
     <parent link="base_link"/><child link="link_1"/>

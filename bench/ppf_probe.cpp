@@ -1,0 +1,93 @@
+// Diagnostics of PPFLocalization on one image of a BOP dataset: what each stage kept, how long
+// it took, and how far every refined hypothesis is from the nearest ground-truth part. For
+// tuning; not a pass/fail test.
+//
+//   build/bin/bench_ppf_probe DATASET IMAGE [PARAMS_JSON]
+//
+// The cell is the demo cell (its bin is the ROI), the part the dataset's model.
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "app/cli/evaluation/bop_dataset.hpp"
+#include "app/cli/evaluation/evaluation.hpp"
+#include "engine/cell/cell_json.hpp"
+#include "plugins/localization_common/model_cloud.hpp"
+#include "plugins/localization_ppf/ppf_localization.hpp"
+
+using namespace pdk;
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::cerr << "usage: bench_ppf_probe DATASET IMAGE [PARAMS_JSON]\n";
+    return 2;
+  }
+  auto dataset = cli::evaluation::openBopDataset(argv[1]);
+  if (!dataset) {
+    std::cerr << dataset.error().describe() << "\n";
+    return 1;
+  }
+  auto frame = cli::evaluation::loadBopFrame(*dataset, std::stoul(argv[2]));
+  if (!frame) {
+    std::cerr << frame.error().describe() << "\n";
+    return 1;
+  }
+  std::ifstream in(std::string(PDK_SOURCE_DIR) + "/resources/cells/demo/cell.json");
+  cell::Cell cell = cell::cellFromJson(nlohmann::json::parse(in)).value();
+  const cell::Cell fromData = cli::evaluation::datasetCell(*dataset);
+  cell.part.mesh = fromData.part.mesh;
+  cell.part.meshScale = fromData.part.meshScale;
+  ServiceContext context;
+  context.cell = &cell;
+  context.log = [](LogLevel, const std::string& line) { std::cerr << line << "\n"; };
+  plugins::localization_ppf::PpfLocalization ppf;
+  const nlohmann::json params = argc > 3 ? nlohmann::json::parse(argv[3]) : nlohmann::json::object();
+  if (auto s = ppf.configure(params::withDefaults(ppf.schema(), params), context); !s) {
+    std::cerr << s.error().describe() << "\n";
+    return 1;
+  }
+  plugins::localization_ppf::PpfLocalization::Stats st;
+  auto detections = ppf.detect(*frame, {}, &st);
+  if (!detections) {
+    std::cerr << detections.error().describe() << "\n";
+    return 1;
+  }
+  std::printf("points: roi %zu fine %zu coarse %zu | hypotheses %zu quick %zu full %zu accepted %zu\n",
+              st.roiPoints, st.finePoints, st.coarsePoints, st.hypotheses, st.passedQuick,
+              st.passedFull, st.accepted);
+  std::printf("seconds: prepare %.3f voting %.3f refine %.3f accept %.3f\n", st.prepareSeconds,
+              st.votingSeconds, st.refineSeconds, st.acceptSeconds);
+  const auto& truth = frame->groundTruth->objects;
+  int detectable = 0;
+  for (const auto& t : truth) detectable += t.visibleFraction >= 0.5;
+  std::printf("ground truth: %zu parts, %d at least 50%% visible\n", truth.size(), detectable);
+  const Pose cameraFromWorld = frame->worldFromCamera.inverse();
+  auto nearest = [&](const Pose& cameraFromModel, double& mssd, double& visible) {
+    mssd = 1e9;
+    int best = -1;
+    for (std::size_t g = 0; g < truth.size(); ++g) {
+      const double e = cli::evaluation::mssd(frame->worldFromCamera * cameraFromModel,
+                                             truth[g].pose, dataset->model);
+      if (e < mssd) mssd = e, best = static_cast<int>(g), visible = truth[g].visibleFraction;
+    }
+    return best;
+  };
+  (void)cameraFromWorld;
+  std::printf("hypothesis  votes stage support violation | nearest gt  mssd mm  visible\n");
+  for (std::size_t i = 0; i < st.traces.size(); ++i) {
+    const auto& t = st.traces[i];
+    double mssd = 0, visible = 0;
+    const int g = nearest(t.cameraFromModel, mssd, visible);
+    std::printf("%10zu %6d %5d %7.3f %9.3f | %10d %8.1f %8.2f\n", i, t.votes, t.stage, t.support,
+                t.violation, g, mssd * 1000, visible);
+  }
+  std::printf("accepted:\n");
+  for (const auto& d : *detections) {
+    double mssd = 0, visible = 0;
+    const int g = nearest(d.cameraFromModel, mssd, visible);
+    std::printf("  score %.3f violation %.3f votes %d -> gt %d mssd %.1f mm visible %.2f\n",
+                d.score, d.violation, d.votes, g, mssd * 1000, visible);
+  }
+  return 0;
+}

@@ -1,0 +1,17 @@
+# The monitor's Qt Test: it renders with VTK, so it runs under xvfb-run (Mesa's software OpenGL).
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(test_monitor monitor_test.cpp)
+set_target_properties(test_monitor PROPERTIES AUTOMOC ON)
+target_link_libraries(test_monitor PRIVATE pdk_monitor_core Qt6::Test)
+target_compile_definitions(test_monitor PRIVATE
+  PDK_DEMO_ARCHIVE="${CMAKE_BINARY_DIR}/resources/cells/demo.pdk")
+# The demo archive and the plugins its pipeline names must exist before the test runs.
+add_dependencies(test_monitor pdk_demo_archive pdk_capture_replay)
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME test_monitor
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:test_monitor>)
+else()
+  add_test(NAME test_monitor COMMAND test_monitor)
+endif()
+set_tests_properties(test_monitor PROPERTIES TIMEOUT 900 LABELS gui)

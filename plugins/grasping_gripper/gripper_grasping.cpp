@@ -1,0 +1,312 @@
+#include "plugins/grasping_gripper/gripper_grasping.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "engine/collision/collision_world.hpp"
+#include "engine/core/text.hpp"
+#include "engine/grasping/grasp_candidates.hpp"
+#include "engine/grasping/scene_cloud.hpp"
+#include "engine/robot/robot_model.hpp"
+
+namespace pdk::plugins::gripper {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+Pose alongApproach(const Pose& tcp, double distance) {
+  Pose shift = Pose::Identity();
+  shift.translation() = Eigen::Vector3d(0, 0, -distance);
+  return tcp * shift;
+}
+
+}  // namespace
+
+GripperGrasping::GripperGrasping() = default;
+GripperGrasping::~GripperGrasping() = default;
+
+std::vector<params::Descriptor> GripperGrasping::commonSchema() {
+  using namespace params;
+  return {
+      choice("strategy", grasping::pickOrderNames())
+          .withLabel("Pick order")
+          .defaults("highest_first")
+          .withDoc("Which part to pick first: the highest in the pile, the best localization "
+                   "score, the least occluded, the closest to the bin centre, or the most "
+                   "upright approach."),
+      real("max_approach_tilt")
+          .withLabel("Maximum approach tilt")
+          .withUnit("deg")
+          .range(0, 90)
+          .defaults(45.0)
+          .withDoc("Largest angle between the approach and the vertical after "
+                   "using the grasp point's tilt tolerance."),
+      real("wall_padding")
+          .withLabel("Bin padding")
+          .withUnit("mm")
+          .range(0, 100)
+          .defaults(5.0)
+          .withDoc("Safety distance between the tool and the bin walls and floor."),
+      real("min_score").withLabel("Minimum localization score").range(0, 1).defaults(0.0),
+      real("octree_resolution")
+          .withLabel("Scene voxel size")
+          .withUnit("mm")
+          .range(1, 50)
+          .defaults(4.0)
+          .isAdvanced()
+          .withDoc("Voxel edge of the scene cloud's octree that the tool is checked against."),
+      integer("max_scene_contacts")
+          .withLabel("Scene contacts allowed")
+          .range(0, 100000)
+          .defaults(4)
+          .isAdvanced()
+          .withDoc("Contacts between the tool's path and scene voxels of neighbouring parts "
+                   "tolerated before a grasp is refused (sensor noise leaves a few)."),
+      boolean("check_ik")
+          .withLabel("Check reachability")
+          .defaults(true)
+          .withDoc("Keep only grasps whose pick and pre-pick poses have an inverse-kinematics "
+                   "solution within the joint limits."),
+      integer("ik_restarts")
+          .withLabel("IK restarts")
+          .range(0, 100)
+          .defaults(4)
+          .isAdvanced()
+          .withDoc("Random seeds tried when the inverse kinematics from the current joints "
+                   "does not converge."),
+      boolean("check_robot")
+          .withLabel("Check the whole robot")
+          .defaults(true)
+          .withDoc("Also check the robot's links and tool at pick and pre-pick against the "
+                   "cell and the scene cloud."),
+      integer("max_grasps_per_part")
+          .withLabel("Grasps per part")
+          .range(1, 100)
+          .defaults(4)
+          .withDoc("Feasible grasps kept per part: alternatives for the planner."),
+      integer("symmetry_steps")
+          .withLabel("Symmetry steps")
+          .range(1, 72)
+          .defaults(8)
+          .isAdvanced()
+          .withDoc("Turns tried about the axis of a rotationally symmetric part."),
+  };
+}
+
+Status GripperGrasping::configureCommon(const nlohmann::json& p, const ServiceContext& context,
+                                        const std::string& who) {
+  if (!context.cell)
+    return fail(ErrorCode::InvalidInput, who + " needs the cell (grasp points, tool, bin, part)");
+  cell_ = *context.cell;
+  log_ = context.log;
+  if (cell_.part.graspPoints.empty())
+    return fail(ErrorCode::InvalidInput,
+                "the part has no grasp points (cell.part.grasp_points); add them in the wizard's "
+                "grasp step");
+  if (cell_.part.mesh.empty())
+    return fail(ErrorCode::InvalidInput,
+                who + " needs the part's CAD model (cell.part.mesh) to fit the tool to it");
+  auto mesh = geometry::loadTriangleMesh(context.resolve(cell_.part.mesh), cell_.part.meshScale,
+                                         "cell.part.mesh");
+  if (!mesh) return std::unexpected(mesh.error());
+  partMesh_ = std::move(*mesh);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
+  for (const auto& v : partMesh_.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  partBoxCentre_ = (lo + hi) / 2;
+  partBoxSize_ = hi - lo;
+
+  const auto order = grasping::pickOrderFromString(p.at("strategy").get<std::string>());
+  if (!order)
+    return fail(ErrorCode::InvalidParameter,
+                "strategy: '" + p.at("strategy").get<std::string>() + "' is not a pick order");
+  order_ = *order;
+  maxApproachTilt_ = p.at("max_approach_tilt").get<double>() * kDeg;
+  wallPadding_ = p.at("wall_padding").get<double>() * 1e-3;
+  minScore_ = p.at("min_score").get<double>();
+  octreeResolution_ = p.at("octree_resolution").get<double>() * 1e-3;
+  maxSceneContacts_ = p.at("max_scene_contacts").get<std::size_t>();
+  checkIk_ = p.at("check_ik").get<bool>();
+  ikRestarts_ = p.at("ik_restarts").get<int>();
+  checkRobot_ = p.at("check_robot").get<bool>();
+  maxGraspsPerPart_ = p.at("max_grasps_per_part").get<std::size_t>();
+  symmetrySteps_ = p.at("symmetry_steps").get<int>();
+  toolLength_ = std::max(cell_.tool.flangeFromTcp.translation().norm(), 1e-3);
+
+  robot_ = context.robot;
+  if ((checkIk_ || checkRobot_) && !robot_)
+    return fail(ErrorCode::InvalidInput,
+                who +
+                    " checks reachability but the cell has no robot model (cell.robot.urdf); "
+                    "add the robot or set check_ik and check_robot to false");
+  world_.reset();
+  if (checkRobot_) {
+    collision::WorldOptions options;
+    options.selfCollision = false;
+    options.selfCollisionSamples = 0;
+    options.toolAsCylinder = cell_.tool.mesh.empty();
+    options.octreeResolution = octreeResolution_;
+    auto world = collision::CollisionWorld::build(cell_, context.dataDir, robot_, options);
+    if (!world)
+      return fail(world.error().code, who +
+                                          ": the robot check needs the cell's collision "
+                                          "model: " +
+                                          world.error().message);
+    world_ = std::make_unique<collision::CollisionWorld>(std::move(*world));
+  }
+  tool_ = std::make_unique<ToolCollision>(cell_.bin);
+  return {};
+}
+
+std::optional<std::string> GripperGrasping::checkCandidate(const ObjectPose& object,
+                                                           const Pose& tcp, int pointIndex,
+                                                           const std::vector<double>& seed,
+                                                           std::vector<double>& qPick) {
+  const auto& point = cell_.part.graspPoints[static_cast<std::size_t>(pointIndex)];
+  const ToolFit fit = fitTool(object.pose.inverse() * tcp, pointIndex);
+  if (fit.rejection) return fit.rejection;
+
+  for (const auto& shape : fit.shapes) {
+    const ToolShape swept = sweptAlongApproach(shape, point.approachDistance, wallPadding_);
+    if (auto wall = tool_->hitsBin(swept, tcp))
+      return "the " + shape.name + " would hit the " + *wall;
+  }
+  if (tool_->hasScene()) {
+    // The part being picked is not an obstacle: ignore contacts within its bounding box.
+    Pose ignore = object.pose;
+    ignore.translation() = object.pose * partBoxCentre_;
+    const Eigen::Vector3d ignoreSize = partBoxSize_ + Eigen::Vector3d::Constant(octreeResolution_);
+    for (const auto& shape : fit.shapes) {
+      const ToolShape swept = sweptAlongApproach(shape, point.approachDistance, 0.0);
+      const auto contacts =
+          tool_->sceneContacts(swept, tcp, ignore, ignoreSize, maxSceneContacts_ + 1);
+      if (contacts > maxSceneContacts_)
+        return "the " + shape.name + " would hit a neighbouring part (" + std::to_string(contacts) +
+               " contacts with the scene cloud)";
+    }
+  }
+  if (!checkIk_ && !checkRobot_) return std::nullopt;
+
+  robot::IkOptions ik;
+  ik.randomRestarts = ikRestarts_;
+  auto pick = robot_->inverseKinematics(tcp, seed, ik);
+  if (!pick) return "no inverse-kinematics solution at the pick pose";
+  auto prePick = robot_->inverseKinematics(alongApproach(tcp, point.approachDistance), *pick, ik);
+  if (!prePick) return "no inverse-kinematics solution at the pre-pick pose";
+  if (world_) {
+    for (const auto* q : {&*pick, &*prePick})
+      if (auto hit = world_->firstCollision(*q, std::nullopt))
+        return std::string(q == &*pick ? "at pick" : "at pre-pick") +
+               " the robot collides: " + hit->describe();
+  }
+  qPick = *pick;
+  return std::nullopt;
+}
+
+void GripperGrasping::graspsFor(const ObjectPose& object, const PointCloud* worldCloud,
+                                std::vector<grasping::PickCandidate>& out,
+                                const std::vector<double>& seed, std::stop_token stop) {
+  if (world_ && worldCloud) {
+    const double radius = partBoxSize_.norm() / 2 + octreeResolution_;
+    world_->setSceneCloud(worldCloud, object.pose * partBoxCentre_, radius);
+  }
+  const double partTop = partBoxCentre_.z() + partBoxSize_.z() / 2;
+  const double occlusion = grasping::occlusionOf(object, worldCloud, cell_.bin,
+                                                 partBoxSize_.head<2>().norm() / 2, partTop + 0.01);
+  const auto partPoses =
+      grasping::symmetricPartPoses(object.pose, cell_.part.symmetry, symmetrySteps_);
+  std::size_t found = 0;
+  for (int i = 0; i < static_cast<int>(cell_.part.graspPoints.size()); ++i) {
+    const auto& point = cell_.part.graspPoints[static_cast<std::size_t>(i)];
+    std::string firstRejection;
+    std::size_t foundHere = 0;
+    int variant = 0;
+    for (const auto& partPose : partPoses) {
+      const Pose onPart = partPose * point.pose;
+      double tilt = 0;
+      auto upright = grasping::uprightGraspPose(onPart, point, cell_.bin, maxApproachTilt_, tilt);
+      if (auto* why = std::get_if<std::string>(&upright)) {
+        if (firstRejection.empty()) firstRejection = *why;
+        continue;
+      }
+      for (const auto& leaned : grasping::leanedVariants(std::get<Pose>(upright), onPart, point,
+                                                         cell_.bin, maxApproachTilt_)) {
+        for (const auto& tcp : grasping::wristTurnVariants(leaned.tcp, point, cell_.bin)) {
+          if (found >= maxGraspsPerPart_ || stop.stop_requested()) break;
+          std::vector<double> q;
+          if (auto why = checkCandidate(object, tcp, i, seed, q)) {
+            if (firstRejection.empty()) firstRejection = *why;
+            ++variant;
+            continue;
+          }
+          grasping::PickCandidate c;
+          c.grasp.objectId = object.id;
+          c.grasp.graspPointIndex = i;
+          c.grasp.tcpPose = tcp;
+          c.grasp.partInTcp = tcp.inverse() * object.pose;
+          c.grasp.approachDistance = point.approachDistance;
+          c.partScore = object.score;
+          c.occlusion = occlusion;
+          c.tilt = leaned.tilt;
+          c.priority = point.priority;
+          c.variant = variant++;
+          out.push_back(c);
+          ++found;
+          ++foundHere;
+        }
+      }
+    }
+    if (foundHere == 0)
+      rejections_.push_back(
+          "part " + std::to_string(object.id) + ", grasp point " + std::to_string(i) + ": " +
+          (firstRejection.empty() ? std::string("enough grasps found before it") : firstRejection));
+  }
+}
+
+Result<std::vector<Grasp>> GripperGrasping::computeGrasps(const GraspRequest& request,
+                                                          std::stop_token stop) {
+  rejections_.clear();
+  if (!tool_) return fail(ErrorCode::InvalidInput, "computeGrasps called before configure");
+  std::optional<PointCloud> worldCloud;
+  if (request.frame && !request.frame->cloud.empty())
+    worldCloud = grasping::worldCloud(*request.frame, 1);
+  tool_->setScene(worldCloud ? *worldCloud : PointCloud{}, octreeResolution_);
+
+  std::vector<double> seed;
+  if (robot_) {
+    if (request.robotState.positions.size() == robot_->dof())
+      seed = request.robotState.positions;
+    else if (cell_.homeJoints.size() == robot_->dof())
+      seed = cell_.homeJoints;
+    else
+      seed.assign(robot_->dof(), 0.0);
+  }
+  std::vector<grasping::PickCandidate> candidates;
+  for (const auto& object : request.objects) {
+    if (stop.stop_requested()) return fail(ErrorCode::Aborted, "grasp computation stopped");
+    if (request.avoidObjectIds.contains(object.id)) {
+      rejections_.push_back("part " + std::to_string(object.id) +
+                            ": on the avoid list (failed before)");
+      continue;
+    }
+    if (object.score < minScore_) {
+      rejections_.push_back(
+          "part " + std::to_string(object.id) +
+          formatText(": localization score %.2f below min_score %.2f", object.score, minScore_));
+      continue;
+    }
+    graspsFor(object, worldCloud ? &*worldCloud : nullptr, candidates, seed, stop);
+  }
+  if (stop.stop_requested()) return fail(ErrorCode::Aborted, "grasp computation stopped");
+  if (world_) world_->setSceneCloud(nullptr);
+  if (log_)
+    for (const auto& why : rejections_) log_(LogLevel::Debug, "grasp rejected: " + why);
+  return grasping::orderGrasps(order_, std::move(candidates), cell_.bin);
+}
+
+}  // namespace pdk::plugins::gripper

@@ -1,0 +1,87 @@
+#include "plugins/localization_common/point_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pdk::plugins::localization_common {
+
+std::uint64_t PointGrid::key(int x, int y, int z) const {
+  // 21 bits per axis, offset so negative cells pack too.
+  constexpr std::int64_t kOffset = 1 << 20;
+  return (static_cast<std::uint64_t>(x + kOffset) << 42) |
+         (static_cast<std::uint64_t>(y + kOffset) << 21) | static_cast<std::uint64_t>(z + kOffset);
+}
+
+Eigen::Vector3i PointGrid::cellOf(const Eigen::Vector3f& p) const {
+  return {static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_)),
+          static_cast<int>(std::floor(p.z() / cell_))};
+}
+
+PointGrid::PointGrid(const std::vector<Eigen::Vector3f>& points, float cellSize)
+    : points_(&points), cell_(cellSize) {
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+  keyed.reserve(points.size());
+  for (std::uint32_t i = 0; i < points.size(); ++i) {
+    const auto c = cellOf(points[i]);
+    keyed.emplace_back(key(c.x(), c.y(), c.z()), i);
+  }
+  std::sort(keyed.begin(), keyed.end());
+  order_.resize(keyed.size());
+  cells_.reserve(keyed.size() / 4 + 1);
+  for (std::uint32_t i = 0; i < keyed.size();) {
+    std::uint32_t j = i;
+    while (j < keyed.size() && keyed[j].first == keyed[i].first) {
+      order_[j] = keyed[j].second;
+      ++j;
+    }
+    cells_.emplace(keyed[i].first, std::make_pair(i, j));
+    i = j;
+  }
+}
+
+void PointGrid::radius(const Eigen::Vector3f& centre, float r,
+                       std::vector<std::uint32_t>& out) const {
+  out.clear();
+  if (empty()) return;
+  const auto lo = cellOf(centre - Eigen::Vector3f::Constant(r));
+  const auto hi = cellOf(centre + Eigen::Vector3f::Constant(r));
+  const float r2 = r * r;
+  const auto& pts = *points_;
+  for (int x = lo.x(); x <= hi.x(); ++x)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int z = lo.z(); z <= hi.z(); ++z) {
+        const auto it = cells_.find(key(x, y, z));
+        if (it == cells_.end()) continue;
+        for (std::uint32_t k = it->second.first; k < it->second.second; ++k) {
+          const std::uint32_t i = order_[k];
+          if ((pts[i] - centre).squaredNorm() <= r2) out.push_back(i);
+        }
+      }
+}
+
+std::int64_t PointGrid::nearest(const Eigen::Vector3f& centre, float maxDistance) const {
+  if (empty()) return -1;
+  const auto lo = cellOf(centre - Eigen::Vector3f::Constant(maxDistance));
+  const auto hi = cellOf(centre + Eigen::Vector3f::Constant(maxDistance));
+  float best = maxDistance * maxDistance;
+  std::int64_t bestIndex = -1;
+  const auto& pts = *points_;
+  for (int x = lo.x(); x <= hi.x(); ++x)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int z = lo.z(); z <= hi.z(); ++z) {
+        const auto it = cells_.find(key(x, y, z));
+        if (it == cells_.end()) continue;
+        for (std::uint32_t k = it->second.first; k < it->second.second; ++k) {
+          const std::uint32_t i = order_[k];
+          const float d = (pts[i] - centre).squaredNorm();
+          if (d <= best) {
+            best = d;
+            bestIndex = i;
+          }
+        }
+      }
+  return bestIndex;
+}
+
+}  // namespace pdk::plugins::localization_common

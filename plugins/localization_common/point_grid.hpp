@@ -1,0 +1,38 @@
+#pragma once
+// A uniform hash grid over a point set: radius and nearest-neighbour queries for localizers,
+// cheaper to build than a kd-tree and as fast for the fixed radii ICP and voting use.
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace pdk::plugins::localization_common {
+
+/// Points bucketed into cubic cells of a fixed edge; queries visit the cells a sphere touches.
+class PointGrid {
+ public:
+  PointGrid() = default;
+  /// Indexes `points` (kept by reference: they must outlive the grid) with cells of `cellSize` m.
+  PointGrid(const std::vector<Eigen::Vector3f>& points, float cellSize);
+
+  /// Indices of the points within `radius` of `centre` (appended to `out`, which is cleared).
+  void radius(const Eigen::Vector3f& centre, float radius, std::vector<std::uint32_t>& out) const;
+  /// Index of the nearest point within `maxDistance`, or -1.
+  std::int64_t nearest(const Eigen::Vector3f& centre, float maxDistance) const;
+  bool empty() const { return points_ == nullptr || points_->empty(); }
+  const std::vector<Eigen::Vector3f>& points() const { return *points_; }
+
+ private:
+  std::uint64_t key(int x, int y, int z) const;
+  Eigen::Vector3i cellOf(const Eigen::Vector3f& p) const;
+
+  const std::vector<Eigen::Vector3f>* points_ = nullptr;
+  float cell_ = 1;
+  // Cell key -> [begin, end) in order_.
+  std::unordered_map<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>> cells_;
+  std::vector<std::uint32_t> order_;
+};
+
+}  // namespace pdk::plugins::localization_common

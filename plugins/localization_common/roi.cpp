@@ -1,0 +1,24 @@
+#include "plugins/localization_common/roi.hpp"
+
+namespace pdk::plugins::localization_common {
+
+bool Roi::contains(const Eigen::Vector3f& p) const {
+  const Eigen::Vector3f q = (boxFromCamera * p.cast<double>()).cast<float>();
+  return (q.array() >= min.array()).all() && (q.array() <= max.array()).all();
+}
+
+std::optional<Roi> binRoi(const cell::Bin& bin, const Pose& worldFromCamera, double wallMargin,
+                          double floorMargin, double aboveRim) {
+  if (!(bin.innerSize.minCoeff() > 0)) return std::nullopt;
+  Roi roi;
+  // The bin pose is the centre of the inner floor, +z up out of the bin.
+  roi.boxFromCamera = bin.pose.inverse() * worldFromCamera;
+  const Eigen::Vector3d half = 0.5 * bin.innerSize;
+  roi.min = Eigen::Vector3d(-half.x() + wallMargin, -half.y() + wallMargin, floorMargin).cast<float>();
+  roi.max = Eigen::Vector3d(half.x() - wallMargin, half.y() - wallMargin,
+                            bin.innerSize.z() + aboveRim)
+                .cast<float>();
+  return roi;
+}
+
+}  // namespace pdk::plugins::localization_common

@@ -1,0 +1,29 @@
+#pragma once
+// The region of interest of a localizer: the bin's inner volume, as a box in the camera frame.
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "engine/cell/cell.hpp"
+#include "engine/core/pose.hpp"
+
+namespace pdk::plugins::localization_common {
+
+/// An oriented box: points p with min <= boxFromCamera * p <= max are inside.
+struct Roi {
+  Pose boxFromCamera = Pose::Identity();
+  Eigen::Vector3f min = Eigen::Vector3f::Constant(-1e9f);
+  Eigen::Vector3f max = Eigen::Vector3f::Constant(1e9f);
+
+  bool contains(const Eigen::Vector3f& cameraPoint) const;
+};
+
+/// The bin's inner volume seen from the camera, shrunk by `wallMargin` m from the walls and
+/// starting `floorMargin` m above the floor (so wall and floor points are cut), reaching
+/// `aboveRim` m above the rim (parts of a full pile stick out). nullopt when the cell has no bin
+/// (an inner size that is not positive), where nothing is cropped.
+std::optional<Roi> binRoi(const cell::Bin& bin, const Pose& worldFromCamera, double wallMargin,
+                          double floorMargin, double aboveRim);
+
+}  // namespace pdk::plugins::localization_common

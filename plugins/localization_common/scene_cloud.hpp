@@ -1,0 +1,69 @@
+#pragma once
+// The scene as localizers use it: the frame's valid points inside the ROI, in the camera frame,
+// with unit normals (stored ones renormalised, missing ones estimated), at two resolutions; and
+// the depth view that verification projects model points into.
+
+#include <optional>
+#include <stop_token>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/core/error.hpp"
+#include "engine/core/frame.hpp"
+#include "plugins/localization_common/roi.hpp"
+
+namespace pdk::plugins::localization_common {
+
+/// Oriented points, camera frame, metres.
+struct OrientedPoints {
+  std::vector<Eigen::Vector3f> points;
+  std::vector<Eigen::Vector3f> normals;  ///< unit, facing the camera
+  bool empty() const { return points.empty(); }
+  std::size_t size() const { return points.size(); }
+};
+
+/// How the scene is prepared.
+struct SceneOptions {
+  double fineSpacing = 0.002;    ///< m: voxel edge of the fine cloud (ICP, verification)
+  double coarseSpacing = 0.007;  ///< m: voxel edge of the coarse cloud (voting)
+  double normalRadius = 0.004;   ///< m: neighbourhood for estimated normals
+  std::optional<Roi> roi;        ///< crop; none = every valid point
+};
+
+/// The prepared scene.
+struct Scene {
+  OrientedPoints fine;
+  OrientedPoints coarse;
+  std::size_t pointsInRoi = 0;  ///< valid frame points inside the ROI
+};
+
+/// Checks the frame's cloud (InvalidInput when it is empty, inconsistent or has no valid point)
+/// and prepares it. Aborted when `stop` is requested. An empty ROI gives an empty scene, not an
+/// error: there is nothing to find in it.
+Result<Scene> prepareScene(const Frame& frame, const SceneOptions& options, std::stop_token stop);
+
+/// Voxel average of oriented points (normals averaged and renormalised when given).
+OrientedPoints voxelDownsample(const std::vector<Eigen::Vector3f>& points,
+                               const std::vector<Eigen::Vector3f>& normals, double spacing);
+
+/// Unit normals by PCA over neighbours within `radius`, turned towards `viewpoint`.
+std::vector<Eigen::Vector3f> estimateNormals(const std::vector<Eigen::Vector3f>& points,
+                                             double radius, const Eigen::Vector3f& viewpoint);
+
+/// Measured depth per pixel, from the frame's organized cloud or depth image.
+class DepthView {
+ public:
+  /// nullopt when the frame has neither an organized cloud matching its intrinsics nor a depth
+  /// image (verification then falls back to nearest-neighbour support only).
+  static std::optional<DepthView> fromFrame(const Frame& frame);
+  /// Depth (m) at pixel (u, v); 0 when unknown or outside.
+  float depth(int u, int v) const;
+  const CameraIntrinsics& intrinsics() const { return k_; }
+
+ private:
+  CameraIntrinsics k_;
+  std::vector<float> z_;
+};
+
+}  // namespace pdk::plugins::localization_common

@@ -1,0 +1,316 @@
+#include "plugins/localization_ppf/ppf_localization.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "engine/cell/cell.hpp"
+#include "engine/core/guarded.hpp"
+#include "plugins/localization_common/icp.hpp"
+#include "plugins/localization_common/point_grid.hpp"
+#include "plugins/localization_common/scene_cloud.hpp"
+#include "plugins/localization_common/verification.hpp"
+#include "plugins/localization_ppf/ppf_voting.hpp"
+
+namespace pdk::plugins::localization_ppf {
+
+namespace lc = localization_common;
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr std::size_t kMaxModelPoints = 5000;
+}  // namespace
+
+params::Schema PpfLocalization::schema() {
+  using namespace params;
+  return {
+      real("sampling_distance").withLabel("Sampling distance").withUnit("% of diameter")
+          .range(1, 20).defaults(5.0).inGroup("Sampling")
+          .withDoc("Model and scene are subsampled on a voxel grid of this edge (Drost's tau_d); "
+                   "it is also the distance step of the feature hash table."),
+      real("sampling_factor").withLabel("Scene sampling factor").withUnit("%").range(1, 100)
+          .defaults(20.0).inGroup("Sampling")
+          .withDoc("Share of the subsampled scene points used as reference points for voting: "
+                   "more finds more occluded parts and costs proportionally more time."),
+      real("angle_step").withLabel("Feature angle step").withUnit("deg").range(3, 30)
+          .defaults(12.0).inGroup("Voting")
+          .withDoc("Quantisation of the three feature angles and of the rotation about the "
+                   "reference normal."),
+      integer("peaks_per_reference").withLabel("Peaks per reference").range(1, 5).defaults(2)
+          .inGroup("Voting").isAdvanced()
+          .withDoc("Best accumulator cells turned into pose candidates for each reference point."),
+      integer("max_hypotheses").withLabel("Hypotheses refined").range(1, 2000).defaults(200)
+          .inGroup("Voting")
+          .withDoc("Strongest pose clusters that are refined by ICP and verified."),
+      real("cluster_distance").withLabel("Cluster distance").withUnit("% of diameter")
+          .range(1, 50).defaults(10.0).inGroup("Voting").isAdvanced()
+          .withDoc("Pose candidates closer than this (and cluster_angle) vote together."),
+      real("cluster_angle").withLabel("Cluster angle").withUnit("deg").range(1, 90)
+          .defaults(30.0).inGroup("Voting").isAdvanced()
+          .withDoc("Rotation difference (over the part's symmetries) within one cluster."),
+      integer("icp_iterations").withLabel("ICP iterations").range(0, 100).defaults(20)
+          .inGroup("Refinement")
+          .withDoc("Point-to-plane ICP iterations per hypothesis (half coarse, half fine)."),
+      real("fine_spacing").withLabel("Fine scene spacing").withUnit("mm").range(0.5, 10)
+          .defaults(2.0).inGroup("Refinement")
+          .withDoc("Voxel edge of the scene cloud that ICP fits to."),
+      real("inlier_distance").withLabel("Inlier distance").withUnit("mm").range(0.1, 20)
+          .defaults(2.0).inGroup("Verification")
+          .withDoc("A measurement this close to a model point (along the view ray) supports it."),
+      real("free_space_distance").withLabel("Free-space distance").withUnit("mm")
+          .range(0.5, 50).defaults(5.0).inGroup("Verification")
+          .withDoc("A measurement this far behind a model point means the sensor saw through "
+                   "the hypothesised part: a free-space violation."),
+      real("min_support").withLabel("Minimum support").range(0.01, 1).defaults(0.35)
+          .inGroup("Verification")
+          .withDoc("Share of the camera-facing model surface the scene must confirm; the pose's "
+                   "score."),
+      real("max_violation").withLabel("Maximum free-space violation").range(0, 1)
+          .defaults(0.1).inGroup("Verification")
+          .withDoc("Largest share of violating points among supported and violating ones."),
+      integer("max_results").withLabel("Maximum poses").range(1, 1000).defaults(100)
+          .inGroup("Output").withDoc("Most poses returned, best first."),
+      boolean("use_bin_roi").withLabel("Crop to the bin").defaults(true).inGroup("Region")
+          .withDoc("Keep only points inside the bin's inner volume (cells without a bin: all)."),
+      real("roi_margin").withLabel("ROI margin").withUnit("mm").range(0, 100).defaults(5.0)
+          .inGroup("Region")
+          .withDoc("Points this close to the bin's walls or floor are cut."),
+      integer("threads").withLabel("Threads").range(1, 64).defaults(2).isAdvanced()
+          .withDoc("Threads for voting and refinement."),
+  };
+}
+
+PpfSettings ppfSettingsFromJson(const nlohmann::json& p) {
+  PpfSettings s;
+  s.samplingDistance = p.at("sampling_distance").get<double>() / 100.0;
+  s.referenceFraction = p.at("sampling_factor").get<double>() / 100.0;
+  s.angleStep = p.at("angle_step").get<double>();
+  s.peaksPerReference = p.at("peaks_per_reference").get<int>();
+  s.maxHypotheses = p.at("max_hypotheses").get<int>();
+  s.clusterDistance = p.at("cluster_distance").get<double>() / 100.0;
+  s.clusterAngle = p.at("cluster_angle").get<double>();
+  s.icpIterations = p.at("icp_iterations").get<int>();
+  s.fineSpacing = p.at("fine_spacing").get<double>() * 1e-3;
+  s.inlierDistance = p.at("inlier_distance").get<double>() * 1e-3;
+  s.freeSpaceDistance = p.at("free_space_distance").get<double>() * 1e-3;
+  s.minSupport = p.at("min_support").get<double>();
+  s.maxViolation = p.at("max_violation").get<double>();
+  s.maxResults = p.at("max_results").get<int>();
+  s.useBinRoi = p.at("use_bin_roi").get<bool>();
+  s.roiMargin = p.at("roi_margin").get<double>() * 1e-3;
+  s.threads = p.at("threads").get<int>();
+  return s;
+}
+
+Status PpfLocalization::configure(const nlohmann::json& params, const ServiceContext& context) {
+  auto r = guarded<bool>("PPFLocalization", "configure", [&]() -> Result<bool> {
+    s_ = ppfSettingsFromJson(params);
+    if (!context.cell || context.cell->part.mesh.empty())
+      return fail(ErrorCode::InvalidInput,
+                  "PPFLocalization needs the cell's part model (part.mesh): set it in the cell");
+    const auto& part = context.cell->part;
+    auto surface = lc::loadModelSurface(context.resolve(part.mesh), part.meshScale);
+    if (!surface) return std::unexpected(surface.error());
+    const double diameter = lc::cloudDiameter(surface->vertices);
+    if (!(diameter > 0))
+      return fail(ErrorCode::InvalidInput, "the part model '" + part.mesh + "' has no extent");
+    auto coarse = lc::sampleModel(*surface, s_.samplingDistance * diameter, part.symmetry);
+    if (!coarse) return std::unexpected(coarse.error());
+    if (coarse->points.size() > kMaxModelPoints)
+      return fail(ErrorCode::LimitExceeded,
+                  "the part model samples to " + std::to_string(coarse->points.size()) +
+                      " points at sampling_distance " + std::to_string(s_.samplingDistance * 100) +
+                      "% (most " + std::to_string(kMaxModelPoints) +
+                      "): raise sampling_distance");
+    auto fine = lc::sampleModel(*surface, std::max(1.5 * s_.fineSpacing, 0.02 * diameter),
+                                part.symmetry);
+    if (!fine) return std::unexpected(fine.error());
+    coarseModel_ = std::move(*coarse);
+    fineModel_ = std::move(*fine);
+    PpfQuantisation q;
+    q.distanceStep = static_cast<float>(s_.samplingDistance * diameter);
+    q.angleStep = static_cast<float>(s_.angleStep * kDeg);
+    q.alphaBins = std::max(4, static_cast<int>(std::lround(360.0 / s_.angleStep)));
+    q.maxDistance = static_cast<float>(diameter * 1.001);
+    ppf_ = std::make_shared<const PpfModel>(PpfModel::train(coarseModel_, q));
+    hasBin_ = context.cell->bin.innerSize.minCoeff() > 0;
+    bin_ = context.cell->bin;
+    if (context.log)
+      context.log(LogLevel::Info,
+                  "PPFLocalization: model of " + std::to_string(coarseModel_.points.size()) +
+                      " points (" + std::to_string(ppf_->pairCount()) + " pairs), diameter " +
+                      std::to_string(diameter * 1000) + " mm");
+    return true;
+  });
+  if (!r) return std::unexpected(r.error());
+  return {};
+}
+
+Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
+    const Frame& frame, std::stop_token stop, Stats* stats) const {
+  using Clock = std::chrono::steady_clock;
+  auto t0 = Clock::now();
+  auto lap = [&t0]() {
+    const auto now = Clock::now();
+    const double s = std::chrono::duration<double>(now - t0).count();
+    t0 = now;
+    return s;
+  };
+  Stats local;
+  Stats& st = stats ? *stats : local;
+  if (!ppf_)
+    return fail(ErrorCode::InvalidInput, "PPFLocalization is not configured: call configure()");
+  const double diameter = coarseModel_.diameter;
+  lc::SceneOptions so;
+  so.fineSpacing = s_.fineSpacing;
+  so.coarseSpacing = s_.samplingDistance * diameter;
+  so.normalRadius = 2.5 * s_.fineSpacing;
+  if (s_.useBinRoi && hasBin_)
+    so.roi = lc::binRoi(bin_, frame.worldFromCamera, s_.roiMargin, s_.roiMargin, diameter);
+  auto scene = lc::prepareScene(frame, so, stop);
+  if (!scene) return std::unexpected(scene.error());
+  std::vector<Detection> out;
+  st.roiPoints = scene->pointsInRoi;
+  st.finePoints = scene->fine.size();
+  st.coarsePoints = scene->coarse.size();
+  st.prepareSeconds = lap();
+  if (scene->coarse.size() < 8) return out;
+
+  // Voting and clustering: pose hypotheses in the camera frame.
+  VotingOptions vo;
+  vo.referenceFraction = s_.referenceFraction;
+  vo.peaksPerReference = s_.peaksPerReference;
+  vo.clusterDistance = s_.clusterDistance * diameter;
+  vo.clusterAngle = s_.clusterAngle * kDeg;
+  vo.maxClusters = s_.maxHypotheses;
+  vo.threads = s_.threads;
+  auto hypotheses = voteAndCluster(*ppf_, coarseModel_, scene->coarse, vo, stop);
+  if (!hypotheses) return std::unexpected(hypotheses.error());
+  st.hypotheses = hypotheses->size();
+  st.votingSeconds = lap();
+
+  // Refinement and verification of each hypothesis, in parallel.
+  const lc::PointGrid fineGrid(scene->fine.points, static_cast<float>(4 * s_.fineSpacing));
+  const lc::PointGrid coarseGrid(scene->coarse.points, static_cast<float>(so.coarseSpacing));
+  const auto view = lc::DepthView::fromFrame(frame);
+  lc::VerifyOptions vopt;
+  vopt.inlierDistance = s_.inlierDistance;
+  vopt.freeSpaceDistance = s_.freeSpaceDistance;
+  lc::IcpOptions coarseIcp;
+  coarseIcp.iterations = std::max(1, s_.icpIterations / 2);
+  coarseIcp.maxDistance = so.coarseSpacing;
+  coarseIcp.minDistance = 0.5 * so.coarseSpacing;
+  lc::IcpOptions fineIcp;
+  fineIcp.iterations = std::max(1, s_.icpIterations - coarseIcp.iterations);
+  fineIcp.maxDistance = 2 * s_.fineSpacing;
+  fineIcp.minDistance = std::max(s_.inlierDistance, 0.75 * s_.fineSpacing);
+  const auto& hyps = *hypotheses;
+  std::vector<Detection> refined(hyps.size());
+  std::vector<char> keep(hyps.size(), 0);
+  std::vector<Stats::Trace> traces(hyps.size());
+  std::atomic<bool> aborted{false};
+#pragma omp parallel for num_threads(s_.threads) schedule(dynamic, 4)
+  for (std::size_t h = 0; h < hyps.size(); ++h) {
+    if (aborted.load(std::memory_order_relaxed)) continue;
+    if (stop.stop_requested()) {
+      aborted = true;
+      continue;
+    }
+    Pose pose = hyps[h].cameraFromModel;
+    if (s_.icpIterations > 0)
+      pose = lc::refineIcp(coarseModel_, pose, scene->coarse, coarseGrid, coarseIcp).pose;
+    const auto quick = lc::verifyPose(coarseModel_, pose, view, scene->fine, fineGrid, vopt);
+    traces[h] = {pose, quick.support(), quick.violation(), hyps[h].votes, 0};
+    if (quick.support() < 0.6 * s_.minSupport || quick.violation() > 2 * s_.maxViolation) continue;
+    if (s_.icpIterations > 0) {
+      const auto fit = lc::refineIcp(fineModel_, pose, scene->fine, fineGrid, fineIcp);
+      pose = fit.pose;
+      // A direction the surface does not constrain (along the extrusion of a profile): the
+      // part's ends decide, so slide to the best-supported offset and fit again.
+      if (fit.weakRatio < 0.05) {
+        pose = lc::slideToBestSupport(fineModel_, pose, fit.weakAxis, 0.15 * diameter,
+                                      fineModel_.spacing, view, scene->fine, fineGrid, vopt);
+        lc::IcpOptions settle = fineIcp;
+        settle.iterations = 3;
+        settle.maxDistance = settle.minDistance;
+        settle.pointWeight = 0;  // keep the slid position along the free axis
+        pose = lc::refineIcp(fineModel_, pose, scene->fine, fineGrid, settle).pose;
+      }
+    }
+    const auto v = lc::verifyPose(fineModel_, pose, view, scene->fine, fineGrid, vopt);
+    traces[h] = {pose, v.support(), v.violation(), hyps[h].votes, 1};
+    if (v.support() < s_.minSupport || v.violation() > s_.maxViolation) continue;
+    // Polish by the outline what ICP leaves free (a flat part's yaw and position), then score.
+    pose = lc::refineBySupport(fineModel_, pose, view, scene->fine, fineGrid, vopt,
+                               0.5 * s_.fineSpacing, 0.5 * kDeg, 2);
+    const auto polished = lc::verifyPose(fineModel_, pose, view, scene->fine, fineGrid, vopt);
+    if (polished.support() >= v.support()) {
+      traces[h] = {pose, polished.support(), polished.violation(), hyps[h].votes, 1};
+    } else {
+      pose = traces[h].cameraFromModel;
+    }
+    traces[h].stage = 2;
+    refined[h] = {pose, traces[h].support, traces[h].violation, hyps[h].votes};
+    keep[h] = 1;
+  }
+  if (aborted || stop.stop_requested()) return fail(ErrorCode::Aborted, "localization stopped");
+
+  // Greedy acceptance, best support first: a scene patch confirms one part only.
+  st.refineSeconds = lap();
+  std::vector<Detection> candidates;
+  for (std::size_t h = 0; h < hyps.size(); ++h)
+    if (keep[h]) candidates.push_back(refined[h]);
+  st.passedFull = candidates.size();
+  for (const auto& t : traces) st.passedQuick += t.stage >= 1;
+  if (stats) st.traces = traces;
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Detection& a, const Detection& b) { return a.score > b.score; });
+  lc::ClaimMask claims = view ? lc::ClaimMask(view->intrinsics()) : lc::ClaimMask();
+  for (const auto& c : candidates) {
+    bool duplicate = false;
+    for (const auto& a : out) {
+      const auto [angle, dist] =
+          lc::symmetricPoseDistance(a.cameraFromModel, c.cameraFromModel, fineModel_.symmetries);
+      if (dist < 0.2 * diameter && angle < 30 * kDeg) duplicate = true;
+    }
+    if (duplicate) continue;
+    const auto v =
+        lc::verifyPose(fineModel_, c.cameraFromModel, view, scene->fine, fineGrid, vopt,
+                       view ? &claims : nullptr, false);
+    if (v.support() < s_.minSupport || v.violation() > s_.maxViolation) continue;
+    if (view)
+      lc::verifyPose(fineModel_, c.cameraFromModel, view, scene->fine, fineGrid, vopt, &claims,
+                     true);
+    Detection d = c;
+    d.score = v.support();
+    out.push_back(d);
+    if (static_cast<int>(out.size()) >= s_.maxResults) break;
+  }
+  std::sort(out.begin(), out.end(),
+            [](const Detection& a, const Detection& b) { return a.score > b.score; });
+  st.accepted = out.size();
+  st.acceptSeconds = lap();
+  return out;
+}
+
+Result<std::vector<ObjectPose>> PpfLocalization::localize(const Frame& frame,
+                                                          std::stop_token stop) {
+  return guarded<std::vector<ObjectPose>>(
+      "PPFLocalization", "localize", [&]() -> Result<std::vector<ObjectPose>> {
+        auto detections = detect(frame, stop);
+        if (!detections) return std::unexpected(detections.error());
+        std::vector<ObjectPose> poses;
+        for (std::size_t i = 0; i < detections->size(); ++i) {
+          ObjectPose o;
+          o.id = static_cast<std::int64_t>(i);
+          o.pose = frame.worldFromCamera * (*detections)[i].cameraFromModel;
+          o.score = (*detections)[i].score;
+          poses.push_back(o);
+        }
+        return poses;
+      });
+}
+
+}  // namespace pdk::plugins::localization_ppf

@@ -1,0 +1,82 @@
+#pragma once
+// PPFLocalization: point pair features (Drost et al. 2010) with pose clustering, point-to-plane
+// ICP and a verification that rejects poses the scene does not support or that the sensor saw
+// through. The part model is trained from the cell's CAD mesh (or a cloud of the part).
+
+#include <memory>
+#include <optional>
+
+#include "engine/params/schema.hpp"
+#include "engine/services/localization.hpp"
+#include "plugins/localization_common/model_cloud.hpp"
+#include "plugins/localization_common/roi.hpp"
+#include "plugins/localization_ppf/ppf_model.hpp"
+
+namespace pdk::plugins::localization_ppf {
+
+/// Validated, converted parameters (SI units).
+struct PpfSettings {
+  double samplingDistance = 0.05;   ///< fraction of the diameter (model and coarse scene)
+  double referenceFraction = 0.2;   ///< share of coarse scene points used as references
+  double angleStep = 12;            ///< deg
+  int peaksPerReference = 2;
+  int maxHypotheses = 150;
+  double clusterDistance = 0.1;     ///< fraction of the diameter
+  double clusterAngle = 30;         ///< deg
+  int icpIterations = 20;
+  double fineSpacing = 0.002;       ///< m
+  double inlierDistance = 0.002;    ///< m
+  double freeSpaceDistance = 0.005; ///< m
+  double minSupport = 0.35;
+  double maxViolation = 0.1;
+  int maxResults = 100;
+  bool useBinRoi = true;
+  double roiMargin = 0.005;         ///< m
+  int threads = 2;
+};
+
+class PpfLocalization : public Localization {
+ public:
+  static params::Schema schema();
+  Status configure(const nlohmann::json& params, const ServiceContext& context) override;
+  Result<std::vector<ObjectPose>> localize(const Frame& frame, std::stop_token stop) override;
+
+  /// Poses in the camera frame with their verification, for tools that want the details.
+  struct Detection {
+    Pose cameraFromModel = Pose::Identity();
+    double score = 0;       ///< verified support: share of the camera-facing model surface seen
+    double violation = 0;   ///< share of the supported+violating points the sensor saw through
+    int votes = 0;          ///< votes of the pose cluster
+  };
+  /// What each stage of detect() kept, for tuning and diagnostics.
+  struct Stats {
+    std::size_t roiPoints = 0, finePoints = 0, coarsePoints = 0;
+    std::size_t hypotheses = 0, passedQuick = 0, passedFull = 0, accepted = 0;
+    double prepareSeconds = 0, votingSeconds = 0, refineSeconds = 0, acceptSeconds = 0;
+    /// Every hypothesis after refinement: pose, support, violation, and the stage it reached
+    /// (0 dropped by the quick check, 1 dropped by the full check, 2 passed both).
+    struct Trace {
+      Pose cameraFromModel;
+      double support = 0, violation = 0;
+      int votes = 0, stage = 0;
+    };
+    std::vector<Trace> traces;
+  };
+  /// The detections behind localize(), best first; `stats` (optional) receives the stages.
+  Result<std::vector<Detection>> detect(const Frame& frame, std::stop_token stop,
+                                        Stats* stats = nullptr) const;
+  const localization_common::ModelCloud& model() const { return coarseModel_; }
+
+ private:
+  PpfSettings s_;
+  localization_common::ModelCloud coarseModel_;  // voting and ICP
+  localization_common::ModelCloud fineModel_;    // final ICP and verification
+  std::shared_ptr<const PpfModel> ppf_;
+  cell::Bin bin_;
+  bool hasBin_ = false;
+};
+
+/// Converts validated parameters (defaults filled in) to settings.
+PpfSettings ppfSettingsFromJson(const nlohmann::json& params);
+
+}  // namespace pdk::plugins::localization_ppf

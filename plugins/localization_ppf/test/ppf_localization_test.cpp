@@ -1,0 +1,176 @@
+// PPFLocalization on scenes rendered by VirtualCapture in the demo cell: it finds a known part,
+// reports nothing where the part is not, rejects bad parameters and honours its stop token.
+
+#include <fstream>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "engine/cell/cell_json.hpp"
+#include "engine/sim/simulated_cell.hpp"
+#include "plugins/capture_virtual/virtual_capture.hpp"
+#include "plugins/localization_common/model_cloud.hpp"
+#include "plugins/localization_ppf/ppf_localization.hpp"
+
+namespace pdk::plugins::localization_ppf {
+namespace {
+
+const std::filesystem::path kDemo = std::filesystem::path(PDK_SOURCE_DIR) / "resources/cells/demo";
+
+const cell::Cell& demoCell() {
+  static const cell::Cell cell = [] {
+    std::ifstream in(kDemo / "cell.json");
+    return cell::cellFromJson(nlohmann::json::parse(in)).value();
+  }();
+  return cell;
+}
+
+ServiceContext demoContext() {
+  ServiceContext context;
+  context.cell = &demoCell();
+  context.dataDir = kDemo;
+  return context;
+}
+
+/// A frame of `parts` parts from VirtualCapture, exact depth (no sensor noise) unless `noise`.
+Frame render(int parts, std::int64_t seed, double noise = 0.0) {
+  capture_virtual::VirtualCapture camera;
+  ServiceContext context = demoContext();
+  context.simulation = std::make_shared<sim::SimulatedCell>();
+  context.seed = static_cast<std::uint64_t>(seed);
+  const auto params = params::withDefaults(
+      capture_virtual::VirtualCapture::schema(),
+      {{"part_count", parts}, {"seed", seed}, {"noise_coefficient", noise}, {"render_threads", 2}});
+  EXPECT_TRUE(camera.configure(params, context));
+  EXPECT_TRUE(camera.connect({}));
+  auto frame = camera.capture3D({});
+  EXPECT_TRUE(frame.has_value()) << (frame ? "" : frame.error().describe());
+  return frame ? std::move(*frame) : Frame{};
+}
+
+PpfLocalization configured(nlohmann::json params = nlohmann::json::object()) {
+  PpfLocalization ppf;
+  const auto full = params::withDefaults(PpfLocalization::schema(), params);
+  EXPECT_TRUE(params::validate(PpfLocalization::schema(), full).empty());
+  const auto status = ppf.configure(full, demoContext());
+  EXPECT_TRUE(status.has_value()) << (status ? "" : status.error().describe());
+  return ppf;
+}
+
+/// Position (m) and rotation (rad) error over the part's 2-fold symmetry.
+std::pair<double, double> poseError(const Pose& found, const Pose& truth) {
+  const auto symmetries = localization_common::symmetryTransforms(demoCell().part.symmetry);
+  const auto [angle, dist] = localization_common::symmetricPoseDistance(found, truth, symmetries);
+  return {dist, angle};
+}
+
+TEST(PpfLocalization, FindsASinglePartWithin2MillimetresAndOneDegree) {
+  const Frame frame = render(1, 3);
+  ASSERT_TRUE(frame.groundTruth);
+  ASSERT_EQ(frame.groundTruth->objects.size(), 1u);
+  auto ppf = configured();
+  auto poses = ppf.localize(frame, {});
+  ASSERT_TRUE(poses.has_value()) << poses.error().describe();
+  ASSERT_FALSE(poses->empty());
+  const auto [dist, angle] = poseError(poses->front().pose, frame.groundTruth->objects[0].pose);
+  EXPECT_LT(dist, 0.002);
+  EXPECT_LT(angle, std::numbers::pi / 180.0);
+  EXPECT_GT(poses->front().score, 0.5);
+  EXPECT_EQ(poses->size(), 1u) << "one part gives one pose";
+}
+
+TEST(PpfLocalization, ReportsNothingWhereThePartIsNot) {
+  Frame frame = render(1, 3);
+  ASSERT_TRUE(frame.groundTruth);
+  // Remove the part's measurements (instance mask id + 1): an empty bin remains.
+  const Image& mask = frame.groundTruth->instanceMask;
+  ASSERT_EQ(mask.width, frame.cloud.width);
+  for (std::size_t y = 0; y < mask.height; ++y)
+    for (std::size_t x = 0; x < mask.width; ++x)
+      if (mask.at<std::uint16_t>(x, y) != 0) {
+        frame.cloud.points[y * mask.width + x] = Eigen::Vector3f::Constant(NAN);
+        if (frame.cloud.hasNormals())
+          frame.cloud.normals[y * mask.width + x] = Eigen::Vector3f::Constant(NAN);
+      }
+  auto ppf = configured();
+  auto poses = ppf.localize(frame, {});
+  ASSERT_TRUE(poses.has_value()) << poses.error().describe();
+  EXPECT_TRUE(poses->empty()) << poses->size() << " poses in an empty bin";
+}
+
+TEST(PpfLocalization, FindsPartsOfANoisyPileWithoutFalsePoses) {
+  const Frame frame = render(12, 5, 2e-4);
+  ASSERT_TRUE(frame.groundTruth);
+  auto ppf = configured();
+  auto poses = ppf.localize(frame, {});
+  ASSERT_TRUE(poses.has_value()) << poses.error().describe();
+  int correct = 0;
+  for (const auto& p : *poses) {
+    bool matched = false;
+    for (const auto& t : frame.groundTruth->objects) {
+      const auto [dist, angle] = poseError(p.pose, t.pose);
+      if (dist < 0.01 && angle < 5 * std::numbers::pi / 180.0) matched = true;
+    }
+    EXPECT_TRUE(matched) << "a pose where no part is, score " << p.score;
+    correct += matched;
+  }
+  EXPECT_GE(correct, 3);
+}
+
+TEST(PpfLocalization, SchemaRejectsBadParameters) {
+  const auto schema = PpfLocalization::schema();
+  EXPECT_FALSE(params::validate(schema, {{"sampling_distance", 0.0}}).empty());
+  EXPECT_FALSE(params::validate(schema, {{"sampling_factor", 150.0}}).empty());
+  EXPECT_FALSE(params::validate(schema, {{"min_support", -0.1}}).empty());
+  EXPECT_FALSE(params::validate(schema, {{"icp_iterations", "many"}}).empty());
+  EXPECT_FALSE(params::validate(schema, {{"no_such_parameter", 1}}).empty());
+  EXPECT_TRUE(params::validate(schema, {{"sampling_factor", 50.0}}).empty());
+}
+
+TEST(PpfLocalization, RejectsEmptyAndInconsistentClouds) {
+  auto ppf = configured();
+  Frame empty;
+  auto r = ppf.localize(empty, {});
+  ASSERT_FALSE(r.has_value());
+  EXPECT_EQ(r.error().code, ErrorCode::InvalidInput);
+  Frame bad;
+  bad.cloud.width = 4;
+  bad.cloud.height = 4;
+  bad.cloud.points.assign(3, Eigen::Vector3f::Zero());
+  r = ppf.localize(bad, {});
+  ASSERT_FALSE(r.has_value());
+  EXPECT_EQ(r.error().code, ErrorCode::InvalidInput);
+  Frame nan;
+  nan.cloud.width = 2;
+  nan.cloud.height = 1;
+  nan.cloud.points.assign(2, Eigen::Vector3f::Constant(NAN));
+  r = ppf.localize(nan, {});
+  ASSERT_FALSE(r.has_value());
+  EXPECT_EQ(r.error().code, ErrorCode::InvalidInput);
+}
+
+TEST(PpfLocalization, NeedsAPartModel) {
+  PpfLocalization ppf;
+  cell::Cell cell = demoCell();
+  cell.part.mesh = "models/part/missing.stl";
+  ServiceContext context = demoContext();
+  context.cell = &cell;
+  const auto status =
+      ppf.configure(params::withDefaults(PpfLocalization::schema(), nlohmann::json::object()),
+                    context);
+  ASSERT_FALSE(status.has_value());
+  EXPECT_EQ(status.error().code, ErrorCode::NotFound);
+}
+
+TEST(PpfLocalization, HonoursTheStopToken) {
+  const Frame frame = render(1, 3);
+  auto ppf = configured();
+  std::stop_source stop;
+  stop.request_stop();
+  auto r = ppf.localize(frame, stop.get_token());
+  ASSERT_FALSE(r.has_value());
+  EXPECT_EQ(r.error().code, ErrorCode::Aborted);
+}
+
+}  // namespace
+}  // namespace pdk::plugins::localization_ppf

@@ -1,0 +1,130 @@
+// The wizard's document without its widgets: edits, undo/redo, model import, save and open.
+
+#include <fstream>
+
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "engine/archive/archive.hpp"
+#include "engine/plugin/registry.hpp"
+#include "engine/robot/robot_model.hpp"
+#include "wizard/document.hpp"
+
+using namespace pdk;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kModels = fs::path(PDK_SOURCE_DIR) / "resources/cells/demo/models";
+const fs::path kDemo = fs::path(PDK_SOURCE_DIR) / "resources/cells/demo";
+}  // namespace
+
+class DocumentTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void editsAreUndoable() {
+    wizard::Document doc;
+    QVERIFY(!doc.isModified());
+    doc.edit("bin", [](wizard::DocumentState& s) { s.cell.bin.innerSize.x() = 0.8; });
+    QVERIFY(doc.isModified());
+    QCOMPARE(doc.cell().bin.innerSize.x(), 0.8);
+    doc.undoStack()->undo();
+    QCOMPARE(doc.cell().bin.innerSize.x(), 0.6);
+    QVERIFY(!doc.isModified());
+    doc.undoStack()->redo();
+    QCOMPARE(doc.cell().bin.innerSize.x(), 0.8);
+  }
+
+  void editsWithOneKeyMerge() {
+    wizard::Document doc;
+    for (double v : {0.7, 0.75, 0.8})
+      doc.edit("typing", [v](wizard::DocumentState& s) { s.cell.bin.innerSize.x() = v; }, 7);
+    QCOMPARE(doc.undoStack()->count(), 1);
+    doc.undoStack()->undo();
+    QCOMPARE(doc.cell().bin.innerSize.x(), 0.6);
+  }
+
+  void noChangeIsNoStep() {
+    wizard::Document doc;
+    doc.edit("nothing", [](wizard::DocumentState&) {});
+    QCOMPARE(doc.undoStack()->count(), 0);
+  }
+
+  void urdfImportBringsItsMeshes() {
+    wizard::Document doc;
+    auto urdf = doc.importModel(kModels / "robot/kr20_r1810.urdf", "models/robot");
+    QVERIFY2(urdf.has_value(), urdf ? "" : urdf.error().message.c_str());
+    QCOMPARE(*urdf, std::string("models/robot/kr20_r1810/kr20_r1810.urdf"));
+    QVERIFY(doc.hasFile("models/robot/kr20_r1810/meshes/link_1.stl"));
+    doc.edit("robot", [&](wizard::DocumentState& s) {
+      s.cell.robot.urdf = *urdf;
+      s.cell.robot.tipLink = "flange";
+    });
+    auto model = doc.robotModel();
+    QVERIFY2(model, qPrintable(doc.robotError()));
+    QCOMPARE(model->dof(), std::size_t{6});
+  }
+
+  void importOfAMissingFileSaysSo() {
+    wizard::Document doc;
+    auto r = doc.importModel("/no/such/part.stl", "models/part");
+    QVERIFY(!r);
+    QVERIFY(r.error().message.find("/no/such/part.stl") != std::string::npos);
+  }
+
+  void failedSaveLosesNothing() {
+    wizard::Document doc;
+    doc.edit("bin", [](wizard::DocumentState& s) { s.cell.bin.innerSize.x() = 0.9; });
+    QTemporaryDir dir;
+    const fs::path existing = fs::path(dir.path().toStdString()) / "cell.pdk";
+    { std::ofstream(existing) << "keep me"; }
+    // The part's CAD file was never loaded: the save must fail and leave everything as it was.
+    doc.edit("part", [](wizard::DocumentState& s) { s.cell.part.mesh = "models/part/none.stl"; });
+    auto saved = doc.save(existing, nullptr);
+    QVERIFY(!saved);
+    QVERIFY(saved.error().message.find("models/part/none.stl") != std::string::npos);
+    QVERIFY(doc.isModified());
+    QCOMPARE(doc.cell().bin.innerSize.x(), 0.9);
+    std::ifstream in(existing);
+    std::string text;
+    std::getline(in, text);
+    QCOMPARE(text, std::string("keep me"));
+    // A folder that does not exist is named in the message.
+    doc.undoStack()->undo();  // back to a cell without a part file
+    auto nowhere = doc.save("/no/such/folder/cell.pdk", nullptr);
+    QVERIFY(!nowhere);
+    QVERIFY(nowhere.error().message.find("/no/such/folder") != std::string::npos);
+  }
+
+  void openEditSaveReopen() {
+    plugin::Registry registry;
+    registry.loadDirectory(PDK_PLUGIN_DIR);
+    QTemporaryDir dir;
+    const fs::path packed = fs::path(dir.path().toStdString()) / "demo.pdk";
+    QVERIFY(archive::packDirectory(kDemo, packed, &registry).has_value());
+    wizard::Document doc;
+    auto opened = doc.open(packed);
+    QVERIFY2(opened.has_value(), opened ? "" : opened.error().message.c_str());
+    QCOMPARE(doc.cell().part.graspPoints.size(), std::size_t{2});
+    QVERIFY(doc.robotModel());
+    doc.edit("priority", [](wizard::DocumentState& s) { s.cell.part.graspPoints[1].priority = 5; });
+    const fs::path out = fs::path(dir.path().toStdString()) / "edited.pdk";
+    auto saved = doc.save(out, &registry);
+    QVERIFY2(saved.has_value(), saved ? "" : saved.error().message.c_str());
+    QVERIFY(!doc.isModified());
+    auto back = archive::readArchive(out);
+    QVERIFY2(back.has_value(), back ? "" : back.error().message.c_str());
+    QCOMPARE(back->cell.part.graspPoints[1].priority, 5);
+    QVERIFY(back->dataFiles.contains("models/robot/meshes/link_3.stl"));
+    QVERIFY(back->dataFiles.contains("models/part/hat_part.stl"));
+    // Opening a file that is not an archive leaves the document alone.
+    const fs::path junk = fs::path(dir.path().toStdString()) / "junk.pdk";
+    { std::ofstream(junk) << "not a zip"; }
+    QVERIFY(!doc.open(junk));
+    QCOMPARE(doc.cell().part.graspPoints[1].priority, 5);
+    QCOMPARE(doc.filePath(), out);
+  }
+};
+
+QTEST_MAIN(DocumentTest)
+#include "document_test.moc"
