@@ -14,14 +14,9 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-double maxDifference(const std::vector<double>& a, const std::vector<double>& b,
-                     std::size_t* at = nullptr) {
+double maxDifference(const std::vector<double>& a, const std::vector<double>& b) {
   double best = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::abs(a[i] - b[i]) > best) {
-      best = std::abs(a[i] - b[i]);
-      if (at) *at = i;
-    }
+  for (std::size_t i = 0; i < a.size(); ++i) best = std::max(best, std::abs(a[i] - b[i]));
   return best;
 }
 
@@ -96,9 +91,9 @@ Status JointInterpolationPlanner::configure(const nlohmann::json& p,
                 "JointInterpolationPlanner needs the robot model: set cell.robot.urdf");
   cell_ = *context.cell;
   robot_ = context.robot;
-  linearStep_ = p.at("linear_step").get<double>() * 1e-3;
-  linearAngleStep_ = p.at("linear_angle_step").get<double>() * kDeg;
-  maxJointJump_ = p.at("max_joint_jump").get<double>() * kDeg;
+  linear_.step = p.at("linear_step").get<double>() * 1e-3;
+  linear_.angleStep = p.at("linear_angle_step").get<double>() * kDeg;
+  linear_.maxJointJump = p.at("max_joint_jump").get<double>() * kDeg;
   collisionStep_ = p.at("collision_step").get<double>();
   samplePeriod_ = p.at("sample_period").get<double>() * 1e-3;
   ikRestarts_ = p.at("ik_restarts").get<int>();
@@ -122,44 +117,6 @@ Status JointInterpolationPlanner::keepGoing(const std::stop_token& stop, Clock::
                      "steps",
                      static_cast<long long>(budget.count())));
   return {};
-}
-
-Result<std::vector<std::vector<double>>> JointInterpolationPlanner::linearPath(
-    const std::vector<double>& start, const Pose& goal, const std::stop_token& stop,
-    Clock::time_point deadline, std::chrono::milliseconds budget) const {
-  const Pose from = *robot_->tcpPose(start);
-  const double distance = (goal.translation() - from.translation()).norm();
-  const double angle = rotationAngleBetween(from, goal);
-  const int steps = std::max({1, static_cast<int>(std::ceil(distance / linearStep_)),
-                              static_cast<int>(std::ceil(angle / linearAngleStep_))});
-  const Eigen::Quaterniond q0(from.linear()), q1(goal.linear());
-  robot::IkOptions continuous;
-  continuous.randomRestarts = 0;  // a restart would land on another branch: that is a jump
-  std::vector<std::vector<double>> path{start};
-  for (int k = 1; k <= steps; ++k) {
-    if (auto going = keepGoing(stop, deadline, budget); !going)
-      return std::unexpected(going.error());
-    const double s = static_cast<double>(k) / steps;
-    Pose pose = Pose::Identity();
-    pose.linear() = q0.slerp(s, q1).toRotationMatrix();
-    pose.translation() = from.translation() + s * (goal.translation() - from.translation());
-    auto q = robot_->inverseKinematics(pose, path.back(), continuous);
-    if (!q)
-      return fail(ErrorCode::PlanningFailed,
-                  formatText("linear motion has no inverse-kinematics solution next to the previous step "
-                       "at s=%.2f: the line leaves the robot's reach or runs into a singularity",
-                       s));
-    std::size_t joint = 0;
-    const double jump = maxDifference(*q, path.back(), &joint);
-    if (jump > maxJointJump_)
-      return fail(
-          ErrorCode::PlanningFailed,
-          formatText("linear motion crosses a singularity or IK branch at s=%.2f: joint '%s' "
-               "jumps %.1f deg in one %.1f mm step",
-               s, robot_->jointNames()[joint].c_str(), jump / kDeg, distance / steps * 1e3));
-    path.push_back(std::move(*q));
-  }
-  return path;
 }
 
 Status JointInterpolationPlanner::checkPath(const std::vector<std::vector<double>>& path,
@@ -262,7 +219,9 @@ Result<JointTrajectory> JointInterpolationPlanner::plan(const MotionRequest& req
   if (request.type == MotionType::Free) {
     path = {request.start, goalJoints};
   } else {
-    auto line = linearPath(request.start, goalPose, stop, deadline, request.budget);
+    auto line = motion::linearJointPath(*robot_, request.start, goalPose, linear_, [&] {
+      return keepGoing(stop, deadline, request.budget);
+    });
     if (!line) return std::unexpected(line.error());
     path = std::move(*line);
     if (jointGoal) {

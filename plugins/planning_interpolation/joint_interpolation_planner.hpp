@@ -18,6 +18,7 @@
 #include "engine/robot/robot_model.hpp"
 #include "engine/services/path_planning.hpp"
 #include "engine/collision/collision_world.hpp"
+#include "engine/motion/linear_motion.hpp"
 
 namespace pdk::plugins {
 
@@ -35,10 +36,6 @@ class JointInterpolationPlanner : public PathPlanning {
   /// Aborted or time-out when the stop token or the budget says so.
   Status keepGoing(const std::stop_token& stop, Clock::time_point deadline,
                    std::chrono::milliseconds budget) const;
-  Result<std::vector<std::vector<double>>> linearPath(const std::vector<double>& start,
-                                                      const Pose& goal, const std::stop_token& stop,
-                                                      Clock::time_point deadline,
-                                                      std::chrono::milliseconds budget) const;
   /// Checks the path densely; `allowed` holds the carried part's contacts at the start, which
   /// are allowed until the part has left them.
   Status checkPath(const std::vector<std::vector<double>>& path, const MotionRequest& request,
@@ -48,9 +45,7 @@ class JointInterpolationPlanner : public PathPlanning {
   cell::Cell cell_;
   std::shared_ptr<const robot::RobotModel> robot_;
   std::optional<CollisionWorld> world_;
-  double linearStep_ = 0.005;
-  double linearAngleStep_ = 0.0349;
-  double maxJointJump_ = 0.1745;
+  motion::LinearOptions linear_;
   double collisionStep_ = 0.01;
   double samplePeriod_ = 0.01;
   int ikRestarts_ = 24;

@@ -3,7 +3,6 @@
 find_package(ompl REQUIRED)
 add_library(pdk_planning_ompl_core STATIC
   motion_checker.cpp
-  linear_motion.cpp
   joint_space_search.cpp
   ompl_planner.cpp)
 target_include_directories(pdk_planning_ompl_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

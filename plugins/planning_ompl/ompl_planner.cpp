@@ -461,7 +461,7 @@ Result<JointTrajectory> OmplPlanner::plan(const MotionRequest& request, std::sto
       if (!found) return std::unexpected(found.error());
       path = std::move(*found);
     } else {
-      auto line = linearJointPath(*robot_, request.start, goalPose, linear_,
+      auto line = motion::linearJointPath(*robot_, request.start, goalPose, linear_,
                                   [&] { return keepGoing(stop, deadline, request.budget); });
       if (!line) {
         // No IK at the goal at all: unreachable rather than a broken line.

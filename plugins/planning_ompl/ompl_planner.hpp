@@ -17,7 +17,7 @@
 #include "engine/robot/robot_model.hpp"
 #include "engine/services/path_planning.hpp"
 #include "plugins/planning_ompl/joint_space_search.hpp"
-#include "plugins/planning_ompl/linear_motion.hpp"
+#include "engine/motion/linear_motion.hpp"
 #include "plugins/planning_ompl/motion_checker.hpp"
 
 namespace pdk::plugins {
@@ -69,7 +69,7 @@ class OmplPlanner : public PathPlanning {
   collision::CollisionWorld* activeWorld_ = nullptr;  ///< the world of the current plan
   MotionChecker* activeChecker_ = nullptr;
   SearchOptions search_;
-  LinearOptions linear_;
+  motion::LinearOptions linear_;
   bool directFirst_ = true;
   double viaLift_ = 0.1;
   int goalSolutions_ = 4;

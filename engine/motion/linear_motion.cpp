@@ -1,4 +1,4 @@
-#include "plugins/planning_ompl/linear_motion.hpp"
+#include "engine/motion/linear_motion.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "engine/core/text.hpp"
 
-namespace pdk::plugins {
+namespace pdk::motion {
 
 Result<std::vector<std::vector<double>>> linearJointPath(
     const robot::RobotModel& robot, const std::vector<double>& start, const Pose& goal,
@@ -53,4 +53,4 @@ Result<std::vector<std::vector<double>>> linearJointPath(
   return path;
 }
 
-}  // namespace pdk::plugins
+}  // namespace pdk::motion

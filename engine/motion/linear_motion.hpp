@@ -10,7 +10,7 @@
 #include "engine/core/pose.hpp"
 #include "engine/robot/robot_model.hpp"
 
-namespace pdk::plugins {
+namespace pdk::motion {
 
 /// How a straight TCP line is followed.
 struct LinearOptions {
@@ -25,4 +25,4 @@ Result<std::vector<std::vector<double>>> linearJointPath(
     const robot::RobotModel& robot, const std::vector<double>& start, const Pose& goal,
     const LinearOptions& options, const std::function<Status()>& keepGoing);
 
-}  // namespace pdk::plugins
+}  // namespace pdk::motion
