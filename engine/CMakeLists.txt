@@ -72,7 +72,8 @@ target_sources(pdk_engine PRIVATE
   collision/collision_world.cpp
   collision/self_collision_matrix.cpp
   motion/time_parameterization.cpp
-  motion/linear_motion.cpp)
+  motion/linear_motion.cpp
+  motion/motion_parameters.cpp)
 target_link_libraries(pdk_engine PRIVATE fcl)
 
 # Unit tests live next to the module they test: engine/<module>/test/*_test.cpp.

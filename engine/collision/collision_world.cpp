@@ -109,6 +109,9 @@ struct CollisionWorld::Data {
   struct Obstacle {
     std::string name;
     std::unique_ptr<fcl::CollisionObjectd> object;
+    /// m of padding checked by distance: meshes cannot be grown like the bin's boxes.
+    double margin = 0;
+    fcl::AABBd paddedBox;  ///< the object's box grown by the margin
   };
   std::shared_ptr<const robot::RobotModel> robot;
   WorldOptions options;
@@ -127,10 +130,22 @@ struct CollisionWorld::Data {
   std::unique_ptr<fcl::CollisionObjectd> octree;
   std::size_t octreeVoxels = 0;
 
-  void addObstacle(std::string name, Geometry geometry, const Pose& pose) {
+  void addObstacle(std::string name, Geometry geometry, const Pose& pose, double margin = 0) {
     auto object = std::make_unique<fcl::CollisionObjectd>(geometry, pose);
     object->computeAABB();
-    obstacles.push_back({std::move(name), std::move(object)});
+    fcl::AABBd box = object->getAABB();
+    box.expand(Eigen::Vector3d::Constant(margin));
+    obstacles.push_back({std::move(name), std::move(object), margin, box});
+  }
+  /// Whether the posed `body` is within the obstacle's padding (touching included).
+  bool withinPadding(const fcl::CollisionObjectd& body, const Obstacle& obstacle) const {
+    if (!body.getAABB().overlap(obstacle.paddedBox)) return false;
+    if (collide(body, *obstacle.object)) return true;
+    if (obstacle.margin <= 0) return false;
+    fcl::DistanceRequestd request;
+    fcl::DistanceResultd result;
+    fcl::distance(&body, obstacle.object.get(), request, result);
+    return result.min_distance < obstacle.margin;
   }
   void addBody(std::string name, Frame frame, int link, int group, bool moves, Geometry geometry,
                const Pose& offset, bool attached = false) {
@@ -223,7 +238,8 @@ Result<CollisionWorld> CollisionWorld::build(const cell::Cell& cell, const fs::p
     auto mesh = meshes.load(dataDir / placement.mesh, Eigen::Vector3d::Constant(placement.scale),
                             "cell.environment '" + placement.name + "'");
     if (!mesh) return std::unexpected(mesh.error());
-    d.addObstacle(placement.name.empty() ? placement.mesh : placement.name, *mesh, placement.pose);
+    d.addObstacle(placement.name.empty() ? placement.mesh : placement.name, *mesh, placement.pose,
+                  options.padding);
   }
 
   // Rigid groups: a link and the links below it through fixed joints move as one.
@@ -456,10 +472,10 @@ std::vector<CollisionPair> CollisionWorld::query(const std::vector<double>& q,
     if (!body.moves || !d.present(body, tcpFromPart)) continue;
     for (std::size_t o = 0; o < d.obstacles.size(); ++o) {
       const auto& obstacle = d.obstacles[o];
-      if (!body.object->getAABB().overlap(obstacle.object->getAABB())) continue;
+      if (!body.object->getAABB().overlap(obstacle.paddedBox)) continue;
       CollisionPair pair{body.name, obstacle.name, b, o, PairKind::Environment};
       if (allowed && allowed->contains(pair)) continue;
-      if (collide(*body.object, *obstacle.object) && report(std::move(pair))) return found;
+      if (d.withinPadding(*body.object, obstacle) && report(std::move(pair))) return found;
     }
     const bool cloudBody = body.attachedPart || body.link == d.tip || d.options.cloudChecksLinks;
     if (d.octree && cloudBody && body.object->getAABB().overlap(d.octree->getAABB())) {
@@ -503,7 +519,7 @@ double CollisionWorld::clearance(const std::vector<double>& q,
       fcl::DistanceRequestd request;
       fcl::DistanceResultd result;
       fcl::distance(body.object.get(), obstacle.object.get(), request, result);
-      best = std::min(best, std::max(0.0, result.min_distance));
+      best = std::min(best, std::max(0.0, result.min_distance - obstacle.margin));
       if (best <= 0) return 0;
     }
   }

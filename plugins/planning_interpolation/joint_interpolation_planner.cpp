@@ -6,13 +6,12 @@
 #include <numbers>
 
 #include "engine/core/text.hpp"
+#include "engine/motion/motion_parameters.hpp"
 #include "engine/motion/time_parameterization.hpp"
 
 namespace pdk::plugins {
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 double maxDifference(const std::vector<double>& a, const std::vector<double>& b) {
   double best = 0;
@@ -24,38 +23,14 @@ double maxDifference(const std::vector<double>& a, const std::vector<double>& b)
 
 params::Schema JointInterpolationPlanner::schema() {
   using namespace params;
-  return {
-      real("linear_step")
-          .withLabel("Linear step")
-          .withUnit("mm")
-          .range(0.01, 100)
-          .defaults(5.0)
-          .withDoc("TCP distance between inverse-kinematics solutions along a linear motion."),
-      real("linear_angle_step")
-          .withLabel("Linear angle step")
-          .withUnit("deg")
-          .range(0.01, 45)
-          .defaults(2.0)
-          .withDoc("TCP rotation between solutions along a linear motion."),
-      real("max_joint_jump")
-          .withLabel("Largest joint jump")
-          .withUnit("deg")
-          .range(0.1, 180)
-          .defaults(10.0)
-          .withDoc("A joint moving more than this in one linear step means a singularity or a "
-                   "change of IK branch: the motion is refused."),
+  Schema schema = motion::motionParameters();  // shared with the other planners
+  const Schema own{
       real("collision_step")
           .withLabel("Collision check step")
           .withUnit("rad")
           .range(0.001, 0.5)
           .defaults(0.01)
           .withDoc("Largest joint step between two collision-checked states."),
-      real("sample_period")
-          .withLabel("Sample period")
-          .withUnit("ms")
-          .range(1, 1000)
-          .defaults(10.0)
-          .withDoc("Time between the points of the output trajectory."),
       real("safety_margin")
           .withLabel("Safety margin")
           .withUnit("mm")
@@ -80,6 +55,8 @@ params::Schema JointInterpolationPlanner::schema() {
           .isAdvanced()
           .withDoc("Random seeds tried after the start state when solving a goal pose."),
   };
+  schema.insert(schema.end(), own.begin(), own.end());
+  return schema;
 }
 
 Status JointInterpolationPlanner::configure(const nlohmann::json& p,
@@ -91,11 +68,9 @@ Status JointInterpolationPlanner::configure(const nlohmann::json& p,
                 "JointInterpolationPlanner needs the robot model: set cell.robot.urdf");
   cell_ = *context.cell;
   robot_ = context.robot;
-  linear_.step = p.at("linear_step").get<double>() * 1e-3;
-  linear_.angleStep = p.at("linear_angle_step").get<double>() * kDeg;
-  linear_.maxJointJump = p.at("max_joint_jump").get<double>() * kDeg;
+  linear_ = motion::linearOptionsFrom(p);
   collisionStep_ = p.at("collision_step").get<double>();
-  samplePeriod_ = p.at("sample_period").get<double>() * 1e-3;
+  samplePeriod_ = motion::samplePeriodFrom(p);
   ikRestarts_ = p.at("ik_restarts").get<int>();
   collision::WorldOptions options;
   options.padding = p.at("safety_margin").get<double>() * 1e-3;

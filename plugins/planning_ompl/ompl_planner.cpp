@@ -6,13 +6,12 @@
 #include <random>
 
 #include "engine/core/text.hpp"
+#include "engine/motion/motion_parameters.hpp"
 #include "engine/motion/time_parameterization.hpp"
 
 namespace pdk::plugins {
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 double maxDifference(const std::vector<double>& a, const std::vector<double>& b) {
   double best = 0;
@@ -30,7 +29,7 @@ std::string joinedPlanners() {
 
 params::Schema OmplPlanner::schema() {
   using namespace params;
-  return {
+  Schema schema{
       choice("planner", searchPlannerNames())
           .withLabel("Planner")
           .defaults("rrt_connect")
@@ -106,31 +105,6 @@ params::Schema OmplPlanner::schema() {
           .defaults(24)
           .isAdvanced()
           .withDoc("Random seeds tried when the start state does not lead to a goal solution."),
-      real("linear_step")
-          .withLabel("Linear step")
-          .withUnit("mm")
-          .range(0.01, 100)
-          .defaults(5.0)
-          .withDoc("TCP distance between inverse-kinematics solutions along a linear motion."),
-      real("linear_angle_step")
-          .withLabel("Linear angle step")
-          .withUnit("deg")
-          .range(0.01, 45)
-          .defaults(2.0)
-          .withDoc("TCP rotation between solutions along a linear motion."),
-      real("max_joint_jump")
-          .withLabel("Largest joint jump")
-          .withUnit("deg")
-          .range(0.1, 180)
-          .defaults(10.0)
-          .withDoc("A joint moving more than this in one linear step means a singularity or a "
-                   "change of IK branch: the motion is refused."),
-      real("sample_period")
-          .withLabel("Sample period")
-          .withUnit("ms")
-          .range(1, 1000)
-          .defaults(10.0)
-          .withDoc("Time between the points of the output trajectory."),
       boolean("check_floor").withLabel("Cell floor is an obstacle").defaults(true),
       boolean("self_collision")
           .withLabel("Self-collision")
@@ -156,6 +130,12 @@ params::Schema OmplPlanner::schema() {
           .isAdvanced()
           .withDoc("Seed of the planner's sampling; 0 takes the pipeline's seed."),
   };
+  // The straight-line and sampling parameters, shared with the other planners, after ik_restarts.
+  const auto at = std::find_if(schema.begin(), schema.end(),
+                               [](const Descriptor& d) { return d.key == "ik_restarts"; });
+  const auto shared = motion::motionParameters();
+  schema.insert(at + 1, shared.begin(), shared.end());
+  return schema;
 }
 
 Status OmplPlanner::configure(const nlohmann::json& p, const ServiceContext& context) {
@@ -177,14 +157,12 @@ Status OmplPlanner::configure(const nlohmann::json& p, const ServiceContext& con
     seed_ = seed > 0 ? static_cast<std::uint64_t>(seed) : context.seed;
     search_.seed = seed_;
     seedOmpl(seed_);
-    linear_.step = p.at("linear_step").get<double>() * 1e-3;
-    linear_.angleStep = p.at("linear_angle_step").get<double>() * kDeg;
-    linear_.maxJointJump = p.at("max_joint_jump").get<double>() * kDeg;
+    linear_ = motion::linearOptionsFrom(p);
     directFirst_ = p.at("direct_first").get<bool>();
     viaLift_ = p.at("via_lift").get<double>() * 1e-3;
     goalSolutions_ = p.at("goal_ik_solutions").get<int>();
     ikRestarts_ = p.at("ik_restarts").get<int>();
-    samplePeriod_ = p.at("sample_period").get<double>() * 1e-3;
+    samplePeriod_ = motion::samplePeriodFrom(p);
     targetClearance_ = p.at("target_clearance").get<double>() * 1e-3;
     collision::WorldOptions options;
     options.padding = p.at("padding").get<double>() * 1e-3;

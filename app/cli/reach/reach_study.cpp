@@ -10,6 +10,7 @@
 #include <thread>
 #include <variant>
 
+#include "engine/collision/collision_world.hpp"
 #include "engine/core/json_io.hpp"
 #include "engine/core/text.hpp"
 #include "engine/robot/robot_model.hpp"
@@ -31,24 +32,56 @@ Pose pointingDown(const cell::Bin& bin, const Eigen::Vector3d& position) {
   return pose;
 }
 
-/// Joints that put the TCP at `position`, pointing down or tilted up to 60 degrees, searched
-/// from several seeds.
-Result<std::vector<double>> solveAt(const robot::RobotModel& model, const cell::Bin& bin,
+/// The given seeds, then deterministic random ones inside the joint limits: IK returns the
+/// solution nearest its seed, so different seeds give the other branches (elbow, wrist).
+std::vector<std::vector<double>> withRandomSeeds(const robot::RobotModel& model,
+                                                 std::vector<std::vector<double>> seeds) {
+  std::mt19937_64 rng(7);
+  for (int k = 0; k < 24; ++k) {
+    std::vector<double> q;
+    for (const auto& l : model.limits()) {
+      const double lo = l.hasPositionLimits ? l.lower : -kPi, hi = l.hasPositionLimits ? l.upper : kPi;
+      q.push_back(std::uniform_real_distribution<double>(lo, hi)(rng));
+    }
+    seeds.push_back(std::move(q));
+  }
+  return seeds;
+}
+
+/// Collision-free joints that put the TCP at `position`, pointing down or tilted up to 60
+/// degrees, searched from several seeds (a self-colliding wrist is no home).
+Result<std::vector<double>> solveAt(const robot::RobotModel& model,
+                                    const collision::CollisionWorld& world, const cell::Bin& bin,
                                     const Eigen::Vector3d& position,
-                                    const std::vector<std::vector<double>>& seeds,
+                                    const std::vector<std::vector<double>>& givenSeeds,
                                     const std::string& what) {
   robot::IkOptions ik;
   ik.randomRestarts = 40;
+  std::optional<collision::CollisionPair> firstReason;
+  bool reached = false;
+  const auto seeds = withRandomSeeds(model, givenSeeds);
   for (double tilt : {0.0, 0.5, -0.5, 1.0, -1.0})
     for (const auto& axis : {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()}) {
       Pose target = pointingDown(bin, position);
       target.linear() = Eigen::AngleAxisd(tilt, axis) * target.linear();
       for (const auto& seed : seeds) {
         if (seed.size() != model.dof()) continue;
-        if (auto q = model.inverseKinematics(target, seed, ik)) return q;
+        auto q = model.inverseKinematics(target, seed, ik);
+        if (!q) continue;
+        reached = true;
+        const auto validity = world.isStateValid(*q, std::nullopt);
+        if (validity) return q;
+        if (!firstReason) firstReason = validity.reason;
       }
       if (tilt == 0.0) break;  // the vertical is the same about both axes
     }
+  if (reached)
+    return fail(ErrorCode::Collision,
+                formatText("every joint solution found for the %s place (%.2f, %.2f, %.2f) m "
+                           "collides (%s); give %s_joints in the scenario",
+                           what.c_str(), position.x(), position.y(), position.z(),
+                           firstReason ? firstReason->describe().c_str() : "joint limits",
+                           what.c_str()));
   return fail(ErrorCode::Unreachable,
               formatText("the %s place (%.2f, %.2f, %.2f) m is out of the robot's reach in this "
                          "variant; give %s_joints in the scenario",
@@ -262,13 +295,17 @@ Result<StudyResult> runStudy(const cell::Cell& cell, const std::filesystem::path
       const std::vector<std::vector<double>> seeds{cell.homeJoints,
                                                    std::vector<double>((*model)->dof(), 0.0),
                                                    std::vector<double>((*model)->dof(), 0.5)};
+      collision::WorldOptions worldOptions;
+      worldOptions.toolAsCylinder = true;  // as the planners check every variant's tool
+      auto world = collision::CollisionWorld::build(variant, dataDir, *model, worldOptions);
+      if (!world) return std::unexpected(world.error());
       if (!sr.scenario.homeJoints) {
-        auto q = solveAt(**model, cell.bin, homePlace, seeds, "home");
+        auto q = solveAt(**model, *world, cell.bin, homePlace, seeds, "home");
         if (!q) return std::unexpected(q.error());
         sr.scenario.homeJoints = *q;
       }
       if (!sr.scenario.dropJoints) {
-        auto q = solveAt(**model, cell.bin, dropPlace, seeds, "drop");
+        auto q = solveAt(**model, *world, cell.bin, dropPlace, seeds, "drop");
         if (!q) return std::unexpected(q.error());
         sr.scenario.dropJoints = *q;
       }

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <random>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "engine/cell/cell_json.hpp"
@@ -98,6 +100,55 @@ TEST(CollisionWorld, PaddingGrowsTheObstacles) {
   const auto hit = thick.world.isStateValid(q, std::nullopt);
   ASSERT_FALSE(hit.valid);
   EXPECT_EQ(hit.reason->obstacle, "bin floor");
+}
+
+/// Writes an ASCII STL of an axis-aligned cube of edge `edge` m centred on the origin.
+fs::path writeCube(const fs::path& file, double edge) {
+  const double h = edge / 2;
+  const Eigen::Vector3d c[8] = {{-h, -h, -h}, {h, -h, -h}, {h, h, -h}, {-h, h, -h},
+                                {-h, -h, h},  {h, -h, h},  {h, h, h},  {-h, h, h}};
+  const int faces[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                            {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+  std::ofstream out(file);
+  out << "solid cube\n";
+  for (const auto& f : faces) {
+    const Eigen::Vector3d n = (c[f[1]] - c[f[0]]).cross(c[f[2]] - c[f[0]]).normalized();
+    out << "facet normal " << n.x() << " " << n.y() << " " << n.z() << "\nouter loop\n";
+    for (int v : f) out << "vertex " << c[v].x() << " " << c[v].y() << " " << c[v].z() << "\n";
+    out << "endloop\nendfacet\n";
+  }
+  out << "endsolid cube\n";
+  return file;
+}
+
+TEST(CollisionWorld, PaddingGrowsEnvironmentMeshes) {
+  // A 10 cm block in the bin, its top at z = 0.55 m, the cup 2 cm above it: free unpadded,
+  // within a 3 cm padding; the clearance shrinks by the padding.
+  const fs::path dir = fs::temp_directory_path() / ("pdk_padding_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  Demo plain;
+  cell::MeshPlacement block;
+  block.name = "test block";
+  block.mesh = writeCube(dir / "block.stl", 0.10).string();
+  block.pose = poseFromXyzRpy({1.05, 0.0, 0.50}, {0, 0, 0});
+  plain.cell.environment.push_back(block);
+  auto free = CollisionWorld::build(plain.cell, kDemo, plain.model);
+  collision::WorldOptions padded;
+  padded.padding = 0.03;
+  auto thick = CollisionWorld::build(plain.cell, kDemo, plain.model, padded);
+  fs::remove_all(dir);
+  ASSERT_TRUE(free) << free.error().describe();
+  ASSERT_TRUE(thick) << thick.error().describe();
+  const auto q = plain.down({1.05, 0.0, 0.57});
+  EXPECT_TRUE(free->isStateValid(q, std::nullopt));
+  const auto hit = thick->isStateValid(q, std::nullopt);
+  ASSERT_FALSE(hit.valid);
+  ASSERT_TRUE(hit.reason);
+  EXPECT_EQ(hit.reason->obstacle, "test block");
+  EXPECT_NEAR(free->clearance(q, std::nullopt), 0.02, 0.005);
+  EXPECT_EQ(thick->clearance(q, std::nullopt), 0.0);
+  // Farther than the padding the padded world is free again.
+  EXPECT_TRUE(thick->isStateValid(plain.down({1.05, 0.0, 0.60}), std::nullopt));
 }
 
 TEST(CollisionWorld, SelfCollisionMatrixAndASelfCollidingState) {

@@ -12,6 +12,8 @@
 #include "app/cli/reach/box_plot.hpp"
 #include "app/cli/reach/reach_study.hpp"
 #include "engine/cell/cell_json.hpp"
+#include "engine/collision/collision_world.hpp"
+#include "engine/robot/urdf_loader.hpp"
 
 namespace fs = std::filesystem;
 using namespace pdk;
@@ -205,6 +207,36 @@ TEST(ReachStudy, UnreachableHomeIsASetupErrorNotACrash) {
   EXPECT_NE(result->scenarios[0].setupError->message.find("home"), std::string::npos);
   EXPECT_EQ(result->scenarios[0].count(Outcome::Success), 0u);
   EXPECT_NE(formatTable(*result).find("not planned"), std::string::npos);
+}
+
+TEST(ReachStudy, ComputedHomeAndDropAreCollisionFree) {
+  // The hanging robot's home and drop come from IK; a self-colliding wrist there would fail
+  // every sample of the variant at its last motion.
+  const auto c = demoCell();
+  StudyOptions o;
+  o.samples = 1;
+  auto result =
+      runStudy(c, kDemo, defaultScenarios(c, 0.785), o,
+               [&](const ServiceContext& context) -> Result<std::shared_ptr<PathPlanning>> {
+                 return std::make_shared<ScriptedPlanner>(*context.cell);
+               });
+  ASSERT_TRUE(result) << result.error().describe();
+  ASSERT_EQ(result->scenarios.size(), 4u);
+  for (const auto& s : result->scenarios) {
+    ASSERT_FALSE(s.setupError) << s.scenario.name << ": " << s.setupError->message;
+    const auto variant = scenarioCell(c, s.scenario);
+    auto model = robot::loadRobotModel(variant, kDemo);
+    ASSERT_TRUE(model) << model.error().message;
+    collision::WorldOptions options;
+    options.toolAsCylinder = true;
+    auto world = collision::CollisionWorld::build(variant, kDemo, *model, options);
+    ASSERT_TRUE(world) << world.error().message;
+    for (const auto* q : {&*s.scenario.homeJoints, &*s.scenario.dropJoints}) {
+      const auto validity = world->isStateValid(*q, std::nullopt);
+      EXPECT_TRUE(validity) << s.scenario.name << ": "
+                            << (validity.reason ? validity.reason->describe() : "limits");
+    }
+  }
 }
 
 TEST(BoxPlot, StatisticsAndPng) {
