@@ -3,14 +3,16 @@
 // software OpenGL:
 //
 //   xvfb-run -a -s "-screen 0 1920x1080x24" build/bin/monitor_render_bench [ARCHIVE] [--frames N]
-//       [--points N] [--point-size PX] [--size W H]
+//       [--points N] [--point-size PX] [--size W H] [--no-lod] [--screenshot FILE.png]
 //
 // Prints fps for: the robot moving with the cloud static (the twin between captures) and the
-// cloud replaced every frame as well (worst case; the live cloud changes once per cycle).
+// cloud replaced every frame as well (worst case; the live cloud changes once per cycle), and how
+// many of the cloud's points the screen-space level of detail drew (--no-lod: all, every frame).
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include <QApplication>
@@ -48,11 +50,18 @@ pdk::PointCloud syntheticCloud(const pdk::cell::Bin& bin, std::size_t width, std
   return cloud;
 }
 
-double measure(pdk::gui::SceneView& view, pdk::gui::CellScene& scene,
-               const std::vector<double>& home, int frames,
-               const std::vector<pdk::PointCloud>* clouds) {
+struct Measured {
+  double fps = 0;
+  std::size_t minDrawn = 0, maxDrawn = 0;  ///< cloud points drawn per frame
+};
+
+Measured measure(pdk::gui::SceneView& view, pdk::gui::CellScene& scene,
+                 const std::vector<double>& home, int frames,
+                 const std::vector<pdk::PointCloud>* clouds) {
   std::vector<double> q = home;
   for (int i = 0; i < 5; ++i) view.renderNow();  // warm-up: shader compilation, uploads
+  Measured m;
+  m.minDrawn = std::numeric_limits<std::size_t>::max();
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < frames; ++i) {
     for (std::size_t j = 0; j < q.size(); ++j) q[j] = home[j] + 0.3 * std::sin(0.05 * i + j);
@@ -60,10 +69,13 @@ double measure(pdk::gui::SceneView& view, pdk::gui::CellScene& scene,
     if (clouds) scene.setCloud((*clouds)[i % clouds->size()], pdk::Pose::Identity());
     view.orbit(0.5);
     view.renderNow();
+    m.minDrawn = std::min(m.minDrawn, pdk::gui::SceneView::lastCloudPointsDrawn());
+    m.maxDrawn = std::max(m.maxDrawn, pdk::gui::SceneView::lastCloudPointsDrawn());
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return frames / seconds;
+  m.fps = frames / seconds;
+  return m;
 }
 
 }  // namespace
@@ -76,6 +88,7 @@ int main(int argc, char** argv) {
   int points = 300000;
   float pointSize = 2.0f;
   int width = 1280, height = 800;
+  std::string screenshot;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--frames" && i + 1 < argc)
@@ -84,6 +97,10 @@ int main(int argc, char** argv) {
       points = std::max(1, std::atoi(argv[++i]));
     else if (arg == "--point-size" && i + 1 < argc)
       pointSize = static_cast<float>(std::atof(argv[++i]));
+    else if (arg == "--screenshot" && i + 1 < argc)
+      screenshot = argv[++i];
+    else if (arg == "--no-lod")
+      pdk::gui::SceneView::setCloudLevelOfDetail(false);
     else if (arg == "--size" && i + 2 < argc)
       width = std::atoi(argv[++i]), height = std::atoi(argv[++i]);
     else
@@ -124,12 +141,19 @@ int main(int argc, char** argv) {
   std::string rendererName = renderer ? renderer : "unknown";
   view.doneCurrent();
 
-  const double moving = measure(view, scene, archive->cell.homeJoints, frames, nullptr);
-  const double updating = measure(view, scene, archive->cell.homeJoints, frames / 2, &clouds);
+  const Measured moving = measure(view, scene, archive->cell.homeJoints, frames, nullptr);
+  const Measured updating = measure(view, scene, archive->cell.homeJoints, frames / 2, &clouds);
   std::printf(
       "monitor_render_bench: %zu cloud points, robot with %zu links, %dx%d px, GL renderer: %s\n",
       shown, scene.robotModel()->links().size(), view.width(), view.height(), rendererName.c_str());
-  std::printf("  robot moving, cloud static:          %6.1f fps\n", moving);
-  std::printf("  robot moving, cloud replaced each frame: %6.1f fps\n", updating);
+  std::printf("  level of detail: %s\n", pdk::gui::SceneView::cloudLevelOfDetail() ? "on" : "off");
+  std::printf("  robot moving, cloud static:               %6.1f fps (%zu..%zu points drawn)\n",
+              moving.fps, moving.minDrawn, moving.maxDrawn);
+  std::printf("  robot moving, cloud replaced each frame:  %6.1f fps (%zu..%zu points drawn)\n",
+              updating.fps, updating.minDrawn, updating.maxDrawn);
+  if (!screenshot.empty() && !view.saveScreenshot(QString::fromStdString(screenshot))) {
+    std::fprintf(stderr, "monitor_render_bench: cannot write '%s'\n", screenshot.c_str());
+    return 1;
+  }
   return 0;
 }

@@ -6,6 +6,9 @@
 #   bench/sweep_bench.sh BUILD_DIR PLUGIN PARAM FROM TO STEP [FRAMES] [PARTS_MIN] [PARTS_MAX]
 #   bench/sweep_bench.sh build PPFLocalization sampling_factor 10 100 10
 #   bench/sweep_bench.sh build LCCPLocalization seed_resolution 10 30 5
+#
+# SWEEP_DATASET=DIR uses an existing dataset (e.g. the localization benchmark's) instead of
+# rendering one; SWEEP_FRAMES=N evaluates only its first N images.
 set -euo pipefail
 build=${1:?build dir}; plugin=${2:?plugin}; param=${3:?param}
 from=${4:?from}; to=${5:?to}; step=${6:?step}
@@ -21,4 +24,5 @@ fi
 out="$here/sweep_${plugin}_${param}"
 "${pdk[@]}" sweep --dataset "$data" --archive "$build/resources/cells/demo.pdk" \
   --plugin "$plugin" --param "$param" --from "$from" --to "$to" --step "$step" \
+  ${SWEEP_FRAMES:+--frames "$SWEEP_FRAMES"} \
   --csv "$out.csv" --plot "$out.png"

@@ -1,5 +1,7 @@
 #include "monitor/twin_controller.hpp"
 
+#include <algorithm>
+
 #include "engine/sim/simulated_cell.hpp"
 
 namespace pdk::monitor {
@@ -30,6 +32,7 @@ void TwinController::setLive(bool live) {
     timer_.stop();
   if (!live_) scene_.setParts({});
   lastJoints_.clear();
+  partsShown_ = false;
   sample();
 }
 
@@ -45,7 +48,16 @@ void TwinController::sample() {
   for (const auto& p : simulation_->parts())
     if (p.state != sim::PartState::Removed)
       parts.push_back({p.id, p.pose, p.state == sim::PartState::Attached});
+  // Sampled 30 times a second: only a change is worth a repaint of the twin.
+  const auto same = [](const gui::PartMarker& a, const gui::PartMarker& b) {
+    return a.id == b.id && a.attached == b.attached && a.pose.matrix() == b.pose.matrix();
+  };
+  if (partsShown_ &&
+      std::equal(parts.begin(), parts.end(), lastParts_.begin(), lastParts_.end(), same))
+    return;
   scene_.setParts(parts);
+  lastParts_ = std::move(parts);
+  partsShown_ = true;
 }
 
 void TwinController::onEvent(const pipeline::Event& e) {

@@ -58,6 +58,8 @@ class TwinController : public QObject {
   bool live_ = true;
   std::map<std::string, std::shared_ptr<const JointTrajectory>> planned_;
   std::vector<double> lastJoints_;
+  std::vector<gui::PartMarker> lastParts_;  ///< shown; an unchanged sample costs no repaint
+  bool partsShown_ = false;
 };
 
 }  // namespace pdk::monitor

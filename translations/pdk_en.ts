@@ -806,10 +806,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Click on the part&apos;s surface to add a grasp point there; the tool approaches against the surface normal. Edit the values in the table.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Add a grasp point</source>
         <translation type="unfinished"></translation>
     </message>
@@ -833,6 +829,10 @@
         <source>Add at least one grasp point: click on the part in the 3D view.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Click on the part&apos;s surface to add a grasp point there; the tool approaches against the surface normal and is drawn where it would hold the part. Edit the values in the table.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>pdk::wizard::PosesPage</name>
@@ -854,10 +854,6 @@
     </message>
     <message>
         <source>Home and drop poses</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Jog the joints to the home pose (clear of the bin and the camera&apos;s view) and to the pose where the part is dropped.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -894,6 +890,22 @@
     </message>
     <message>
         <source>drop pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Jog the joints, or drag the TCP sphere in the 3D view, to the home pose (clear of the bin and the camera&apos;s view) and to the pose where the part is dropped.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot cannot reach the TCP at x %1 mm, y %2 mm, z %3 mm with this orientation (%4). The joints stay as they were.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drag the home pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drag the drop pose</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1122,6 +1134,29 @@
     </message>
     <message>
         <source>Use the standard cycle</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>pdk::wizard::ToolPage</name>
+    <message>
+        <source>CAD model from disk (enter the TCP below)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bundled tool:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no bundled tool &apos;%1&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The bundled tool &apos;%1&apos; is not a valid tool: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the bundled tool %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

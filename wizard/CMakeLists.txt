@@ -16,6 +16,7 @@ add_library(pdk_wizard_lib STATIC
   pages/grasp_page.cpp
   pages/services_page.cpp
   pages/steps_page.cpp
+  pages/tool_page.cpp
 )
 set_target_properties(pdk_wizard_lib PROPERTIES AUTOMOC ON)
 target_link_libraries(pdk_wizard_lib PUBLIC pdk_gui_widgets pdk_gui_view pdk_engine Qt6::Widgets)
@@ -29,6 +30,10 @@ install(TARGETS pdk-wizard RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT
 # Bundled robot, tool and part models the wizard offers.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/cells/demo/models/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/pickingdk/models COMPONENT gui)
+# Bundled end-effectors: <id>.json (the cell's "tool" section) with its mesh.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/tools/
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/pickingdk/tools COMPONENT gui
+        FILES_MATCHING PATTERN "*.json" PATTERN "*.stl")
 
 if(PDK_BUILD_TESTS)
   add_subdirectory(test)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <fstream>
 
 #include <QCoreApplication>
 
@@ -41,6 +42,56 @@ std::vector<fs::path> bundledModels(const std::string& kind) {
     if (!out.empty()) break;  // the first folder that has this kind wins
   }
   std::sort(out.begin(), out.end());
+  return out;
+}
+
+namespace {
+
+std::vector<fs::path> existingDirs(const std::vector<fs::path>& dirs) {
+  std::vector<fs::path> existing;
+  for (const auto& d : dirs) {
+    std::error_code ec;
+    if (fs::is_directory(d, ec)) existing.push_back(fs::weakly_canonical(d, ec));
+  }
+  return existing;
+}
+
+}  // namespace
+
+std::vector<fs::path> bundledToolDirs() {
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("PDK_TOOLS_DIR"); env && *env) dirs.emplace_back(env);
+  const fs::path exe = QCoreApplication::applicationDirPath().toStdString();
+  dirs.push_back(exe / ".." / "share" / "pickingdk" / "tools");
+#ifdef PDK_SOURCE_DIR
+  dirs.push_back(fs::path(PDK_SOURCE_DIR) / "resources" / "tools");
+#endif
+  return existingDirs(dirs);
+}
+
+std::vector<BundledTool> bundledTools() {
+  std::vector<BundledTool> out;
+  for (const auto& dir : bundledToolDirs()) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      if (!e.is_regular_file() || e.path().extension() != ".json") continue;
+      std::ifstream in(e.path());
+      auto tool = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+      if (!tool.is_object() || !tool.contains("mesh") || !tool["mesh"].is_string()) continue;
+      const fs::path name = tool["mesh"].get<std::string>();
+      std::vector<fs::path> candidates = {dir / name};
+      for (const auto& models : bundledModelDirs()) candidates.push_back(models / "tool" / name);
+      for (const auto& c : candidates) {
+        if (fs::is_regular_file(c, ec)) {
+          out.push_back({e.path().stem().string(), tool, fs::weakly_canonical(c, ec)});
+          break;
+        }
+      }
+    }
+    if (!out.empty()) break;  // the first folder that has tools wins
+  }
+  std::sort(out.begin(), out.end(),
+            [](const BundledTool& a, const BundledTool& b) { return a.id < b.id; });
   return out;
 }
 

@@ -5,6 +5,7 @@
 
 #include "app/view/cell_scene.hpp"
 #include "app/view/scene_view.hpp"
+#include "app/view/tcp_handle.hpp"
 #include "engine/cell/cell_json.hpp"
 #include "engine/robot/robot_model.hpp"
 #include "wizard/document.hpp"
@@ -20,6 +21,7 @@ ScenePanel::ScenePanel(Document& doc, QWidget* parent) : QWidget(parent), doc_(d
   view_->setObjectName("sceneView");
   view_->setMinimumSize(480, 400);
   scene_ = new gui::CellScene(*view_);
+  handle_ = new gui::TcpHandle(*view_, this);
   status_ = new QLabel;
   status_->setObjectName("sceneStatus");
   status_->setWordWrap(true);
@@ -34,7 +36,10 @@ ScenePanel::ScenePanel(Document& doc, QWidget* parent) : QWidget(parent), doc_(d
   onDocumentChanged();
 }
 
-ScenePanel::~ScenePanel() { delete scene_; }
+ScenePanel::~ScenePanel() {
+  delete handle_;
+  delete scene_;
+}
 
 void ScenePanel::onDocumentChanged() {
   nlohmann::json key = cell::toJson(doc_.cell());
@@ -84,6 +89,7 @@ void ScenePanel::showCell() {
   const bool wasPart = partMode_;
   partMode_ = false;
   customJoints_ = false;
+  handle_->setVisible(false);
   applyMode();
   if (wasPart) scene_->frameCell();
 }
@@ -101,8 +107,9 @@ void ScenePanel::showPart(int selected) {
   const bool was = partMode_;
   partMode_ = true;
   selected_ = selected;
+  handle_->setVisible(false);
   applyMode();
-  if (!was) view_->resetCamera();
+  if (!was) scene_->framePartPreview();
 }
 
 }  // namespace pdk::wizard

@@ -15,6 +15,7 @@ class QLabel;
 namespace pdk::gui {
 class SceneView;
 class CellScene;
+class TcpHandle;
 }
 
 namespace pdk::wizard {
@@ -41,6 +42,10 @@ class ScenePanel : public QWidget {
   bool showingPart() const { return partMode_; }
 
   gui::SceneView* view() const { return view_; }
+  /// The scene's actors (for checks of what is drawn).
+  gui::CellScene* cellScene() const { return scene_; }
+  /// The draggable TCP frame of the home/drop step; hidden by showCell() and showPart().
+  gui::TcpHandle* tcpHandle() const { return handle_; }
   /// What the view could not load (missing meshes, a bad URDF), empty when all is shown.
   QString loadProblems() const { return problems_; }
 
@@ -55,6 +60,7 @@ class ScenePanel : public QWidget {
   Document& doc_;
   gui::SceneView* view_ = nullptr;
   gui::CellScene* scene_ = nullptr;
+  gui::TcpHandle* handle_ = nullptr;
   QLabel* status_ = nullptr;
   std::string loadedKey_;
   QString problems_;

@@ -30,6 +30,7 @@
 #include "wizard/pages/section_page.hpp"
 #include "wizard/pages/services_page.hpp"
 #include "wizard/pages/steps_page.hpp"
+#include "wizard/pages/tool_page.hpp"
 #include "wizard/scene_panel.hpp"
 
 namespace pdk::wizard {
@@ -135,7 +136,7 @@ void WizardWindow::buildPages() {
   add(scene, new SectionPage(binSection(), doc_, *scene_));
   add(scene, new RobotPage(doc_, *scene_));
   add(scene, new PosesPage(doc_, *scene_));
-  add(scene, new SectionPage(toolSection(), doc_, *scene_));
+  add(scene, new ToolPage(doc_, *scene_));
   add(scene, new SectionPage(cameraSection(), doc_, *scene_));
   add(scene, new SectionPage(partSection(), doc_, *scene_));
   auto* grasps = addStep(tr("2. Grasp points"));

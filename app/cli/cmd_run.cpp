@@ -45,7 +45,7 @@ void printCycle(const pipeline::CycleReport& r) {
 void printSummary(const pipeline::RunReport& run) {
   const double cycleTime = run.totalCycleSeconds();
   std::cout << "summary: " << run.picks << " picked, " << run.failedCycles << " failed cycles, "
-            << run.cycles.size() << " cycles, " << (run.binEmpty ? "bin empty" : "bin not empty")
+            << run.agitations << " bin shakes, " << run.cycles.size() << " cycles, " << (run.binEmpty ? "bin empty" : "bin not empty")
             << "\n         cell time " << fixed(cycleTime) << " s";
   if (run.picks > 0)
     std::cout << " (" << fixed(cycleTime / run.picks) << " s per pick, "

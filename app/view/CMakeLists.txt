@@ -4,22 +4,24 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 find_package(MPI QUIET COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonTransforms FiltersCore FiltersSources
-  RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle)
+  RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle InteractionWidgets)
 
 add_library(pdk_gui_view SHARED
   scene_view.cpp
   vtk_geometry.cpp
   cloud_layer.cpp
   cell_scene.cpp
+  tcp_handle.cpp
   scene_view.hpp
-  cell_scene.hpp)
+  cell_scene.hpp
+  tcp_handle.hpp)
 add_library(PickingDK::gui_view ALIAS pdk_gui_view)
 set_target_properties(pdk_gui_view PROPERTIES AUTOMOC ON OUTPUT_NAME pdk_gui_view)
 target_link_libraries(pdk_gui_view
   PUBLIC pdk_engine Qt6::Widgets Qt6::OpenGLWidgets
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersCore
           VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
-          VTK::InteractionStyle)
+          VTK::InteractionStyle VTK::InteractionWidgets)
 target_compile_options(pdk_gui_view PRIVATE -Wall -Wextra)
 # VTK's object factories (OpenGL2 overrides, FreeType text) register in this library's init.
 vtk_module_autoinit(TARGETS pdk_gui_view

@@ -1,9 +1,11 @@
 #include "app/view/cell_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 
+#include <vtkMatrix4x4.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 
@@ -64,6 +66,7 @@ struct CellScene::Impl {
   std::map<Layer, std::vector<vtkSmartPointer<vtkProp>>> props;
   std::map<Layer, bool> visible;
   std::map<std::string, std::vector<vtkSmartPointer<vtkProp>>> frames;
+  std::map<Layer, std::vector<vtkSmartPointer<vtkActor>>> ghosts;  ///< tool ghosts per layer
 
   cell::Cell cell;
   std::filesystem::path dataDir;
@@ -93,23 +96,34 @@ struct CellScene::Impl {
   void clear(Layer layer) {
     for (auto& prop : props[layer]) renderer->RemoveViewProp(prop);
     props[layer].clear();
+    ghosts[layer].clear();
     if (layer == Layer::Parts) partActors.clear(), partsShown = 0;
     if (layer == Layer::Robot) links.clear();
     if (layer == Layer::Tool) toolActor = nullptr;
     if (layer == Layer::Cloud) cloudAdded = false;
   }
+  /// A coordinate frame; never pickable, so a click goes through it to the mesh behind.
   void addFrame(Layer layer, const Pose& pose, double size, float width = 2.0f) {
     auto actor = vtk::lineActor(vtk::axes(size), {1, 1, 1}, width);
+    actor->PickableOff();
     vtk::setPose(actor, pose);
     add(layer, actor);
   }
-  /// The tool's outline with its TCP at `worldFromTcp`.
+  /// A line marker (approach line, frustum, path); never pickable.
+  void addLines(Layer layer, vtkSmartPointer<vtkActor> actor) {
+    actor->PickableOff();
+    add(layer, actor);
+  }
+  /// The tool as the robot holds it with its TCP at `worldFromTcp` (flange at
+  /// worldFromTcp * tcpFromFlange), semi-transparent and not pickable.
   void addToolGhost(Layer layer, const Pose& worldFromTcp, const vtk::Rgb& color, double opacity) {
     if (!tool) return;
     auto actor = vtk::surfaceActor(tool, color, opacity);
     actor->PickableOff();
+    actor->GetProperty()->BackfaceCullingOn();  // translucent: only the outer skin
     vtk::setPose(actor, worldFromTcp * cell.tool.flangeFromTcp.inverse());
     add(layer, actor);
+    ghosts[layer].push_back(actor);
   }
   void render() { view.update(); }
 
@@ -183,7 +197,7 @@ void CellScene::Impl::buildStatic(std::vector<std::string>& problems) {
       lines.push_back(camera.worldFromCamera * corners[i]);
       lines.push_back(camera.worldFromCamera * corners[(i + 1) % 4]);
     }
-    add(Layer::Camera, vtk::lineActor(vtk::segments(lines), kCameraColor, 1.0f));
+    addLines(Layer::Camera, vtk::lineActor(vtk::segments(lines), kCameraColor, 1.0f));
     auto body = vtk::surfaceActor(vtk::box({0.12, 0.06, 0.05}), {0.2, 0.2, 0.22});
     vtk::setPose(body, camera.worldFromCamera * Eigen::Translation3d(0, 0, -0.03));
     add(Layer::Camera, body);
@@ -279,6 +293,7 @@ Status CellScene::setCell(const cell::Cell& cell, const std::filesystem::path& d
   d.dataDir = dataDir;
   std::vector<std::string> problems;
   d.buildStatic(problems);
+  d.cloud.setHeightVolume(cell.bin.pose, cell.bin.innerSize);  // colours span the bin, not its rim
   d.model = nullptr;
   if (!cell.robot.urdf.empty()) {
     auto model = robot::loadRobotModel(cell, dataDir);
@@ -381,7 +396,7 @@ void CellScene::setGrasp(const std::optional<Grasp>& grasp) {
     d.addFrame(Layer::Grasp, grasp->tcpPose, 0.07, 3.0f);
     const Eigen::Vector3d at = grasp->tcpPose.translation();
     const Eigen::Vector3d pre = grasp->tcpPose * Eigen::Vector3d(0, 0, -grasp->approachDistance);
-    d.add(Layer::Grasp, vtk::lineActor(vtk::polyline({pre, at}), kGraspColor, 3.0f));
+    d.addLines(Layer::Grasp, vtk::lineActor(vtk::polyline({pre, at}), kGraspColor, 3.0f));
     d.addToolGhost(Layer::Grasp, grasp->tcpPose, kGraspColor, 0.25);
     d.add(Layer::Grasp,
           vtk::label("grasp #" + std::to_string(grasp->objectId), pre, kGraspColor, 13));
@@ -394,7 +409,7 @@ void CellScene::setPath(const std::vector<Eigen::Vector3d>& tcpPoints) {
   d.clear(Layer::Path);
   d.path = tcpPoints;
   if (tcpPoints.size() >= 2)
-    d.add(Layer::Path, vtk::lineActor(vtk::polyline(tcpPoints), kPathColor, 2.5f));
+    d.addLines(Layer::Path, vtk::lineActor(vtk::polyline(tcpPoints), kPathColor, 2.5f));
   d.render();
 }
 
@@ -451,9 +466,12 @@ void CellScene::addGraspPointMarker(const cell::GraspPoint& point, const Pose& p
   const Pose tcp = partPose * point.pose;
   d.addFrame(Layer::GraspPoints, tcp, selected ? 0.05 : 0.035, selected ? 3.5f : 2.0f);
   const Eigen::Vector3d pre = tcp * Eigen::Vector3d(0, 0, -point.approachDistance);
-  d.add(Layer::GraspPoints, vtk::lineActor(vtk::polyline({pre, tcp.translation()}),
-                                           selected ? kGraspColor : kPathColor, 2.0f));
-  if (selected) d.addToolGhost(Layer::GraspPoints, tcp, kGraspColor, 0.3);
+  d.addLines(Layer::GraspPoints, vtk::lineActor(vtk::polyline({pre, tcp.translation()}),
+                                                selected ? kGraspColor : kPathColor, 2.0f));
+  // The tool as the robot would hold it to pick the part at this grasp point: TCP on the point,
+  // tool axis (+Z of the TCP) along the approach. Faint for the others, stronger when selected.
+  d.addToolGhost(Layer::GraspPoints, tcp, selected ? kGraspColor : kToolColor,
+                 selected ? 0.35 : 0.12);
   d.render();
 }
 
@@ -462,10 +480,45 @@ void CellScene::clearGraspPointMarkers() {
   impl_->render();
 }
 
+std::vector<ShownTool> CellScene::toolGhosts(Layer layer) const {
+  std::vector<ShownTool> out;
+  auto it = impl_->ghosts.find(layer);
+  if (it == impl_->ghosts.end()) return out;
+  for (const auto& actor : it->second) {
+    vtkMatrix4x4* m = actor->GetMatrix();
+    ShownTool shown;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) shown.worldFromFlange.linear()(r, c) = m->GetElement(r, c);
+      shown.worldFromFlange.translation()(r) = m->GetElement(r, 3);
+    }
+    shown.opacity = actor->GetProperty()->GetOpacity();
+    shown.pickable = actor->GetPickable() != 0;
+    out.push_back(shown);
+  }
+  return out;
+}
+
+void CellScene::framePartPreview(const Pose& partPose) {
+  auto& d = *impl_;
+  if (!d.part) {
+    d.view.resetCamera();
+    return;
+  }
+  double b[6];
+  d.part->GetBounds(b);
+  const Eigen::Vector3d lo(b[0], b[2], b[4]), hi(b[1], b[3], b[5]);
+  const Eigen::Vector3d centre = partPose * ((lo + hi) / 2);
+  const double radius = std::max(0.02, (hi - lo).norm() / 2);
+  // From the front, above and to the side, at six part radii.
+  const Eigen::Vector3d dir = Eigen::Vector3d(0.55, -1.0, 0.8).normalized();
+  d.view.setCamera(centre + dir * radius * 6.0, centre);
+}
+
 void CellScene::setFrame(const std::string& name, const Pose& pose, double size) {
   removeFrame(name);
   auto& d = *impl_;
   auto axes = vtk::lineActor(vtk::axes(size), {1, 1, 1}, 2.5f);
+  axes->PickableOff();
   vtk::setPose(axes, pose);
   auto text =
       vtk::label(name, pose.translation() + Eigen::Vector3d(0, 0, size * 0.5), {1, 1, 1}, 12);

@@ -56,6 +56,13 @@ struct PartMarker {
   bool attached = false;  ///< carried by the tool (drawn highlighted)
 };
 
+/// A tool drawn at a grasp (ghost), read back from its actor.
+struct ShownTool {
+  Pose worldFromFlange = Pose::Identity();  ///< the actor's transform (tool mesh frame = flange)
+  double opacity = 1.0;
+  bool pickable = true;
+};
+
 /// The scene of one cell in one SceneView. Create after the view; all calls on the GUI thread.
 /// Every setter replaces what it shows and schedules a repaint.
 class CellScene {
@@ -109,6 +116,12 @@ class CellScene {
   void addGraspPointMarker(const cell::GraspPoint& point, const Pose& partPose,
                            bool selected = false);
   void clearGraspPointMarkers();
+  /// The tool ghosts shown in `layer` (GraspPoints: one per grasp point marker, in the order
+  /// they were added; Grasp: the chosen grasp's), read back from the actors' transforms.
+  std::vector<ShownTool> toolGhosts(Layer layer) const;
+  /// Camera on the part preview (at `partPose`): the part fills about half the view, so the
+  /// tool ghosts near it are seen too.
+  void framePartPreview(const Pose& partPose = Pose::Identity());
   /// Adds (or replaces) a labelled coordinate frame.
   void setFrame(const std::string& name, const Pose& pose, double size = 0.1);
   void removeFrame(const std::string& name);

@@ -1,5 +1,9 @@
 #include "app/view/scene_view.hpp"
 
+#include <malloc.h>
+
+#include <mutex>
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -21,9 +25,23 @@ namespace {
 /// A click moves the mouse by at most this many pixels between press and release.
 constexpr int kClickSlop = 3;
 
+/// Mesa's software renderer (llvmpipe, the headless and VM case) allocates megabytes of vertex
+/// and bin memory for every frame and frees them again. With glibc's defaults those blocks are
+/// mmapped and the heap top is trimmed, so every frame page-faults them in anew: that cost half
+/// the frame time with a 300k-point cloud (bench/README.md "Monitor rendering"). Keep such blocks
+/// in the heap instead.
+void keepFrameAllocationsInHeap() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest allowed value
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  });
+}
+
 }  // namespace
 
 SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_unique<Impl>()) {
+  keepFrameAllocationsInHeap();
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(false);
   setMinimumSize(200, 150);

@@ -53,6 +53,14 @@ class SceneView : public QOpenGLWidget {
   /// Frames rendered since the view was made (paintGL calls).
   long framesRendered() const { return framesRendered_; }
 
+  /// Whether point clouds made from now on draw with screen-space level of detail (on by
+  /// default): far more points than pixels under them are drawn as an even subset that keeps
+  /// several points on every point-sized pixel cell, zoomed in all of them (app/view/cloud_layer).
+  static void setCloudLevelOfDetail(bool on);
+  static bool cloudLevelOfDetail();
+  /// Points the last drawn cloud put on screen (any view), for the rendering benchmark.
+  static std::size_t lastCloudPointsDrawn();
+
  signals:
   /// A click hit a mesh: the point and the surface normal there, world frame, metres.
   void pointPicked(const QVector3D& world, const QVector3D& normal);

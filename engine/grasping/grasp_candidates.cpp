@@ -69,6 +69,17 @@ std::vector<LeanedPose> leanedVariants(const Pose& upright, const Pose& onPart,
       continue;
     out.push_back({tcp, fromVertical});
   }
+  // Last, the grasp point's own approach, untilted: the tool along the surface normal is the one
+  // that fits a recess of the part itself (the inside of an upside-down hat's crown), where the
+  // uprighted tool would clip the recess's walls.
+  const double ownTilt = angleBetween(normal, down);
+  if (ownTilt <= maxApproachTilt && angleBetween(upright.linear().col(2), normal) > 1e-6) {
+    Pose own = upright;
+    own.linear() = Eigen::Quaterniond::FromTwoVectors(upright.linear().col(2), normal)
+                       .toRotationMatrix() *
+                   upright.linear();
+    out.push_back({own, ownTilt});
+  }
   return out;
 }
 

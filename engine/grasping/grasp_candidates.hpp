@@ -28,7 +28,9 @@ struct LeanedPose {
 };
 
 /// `upright` itself, then the tool body leaned towards the bin centre by each of `leanAngles`
-/// (rad) where the grasp point's tilt tolerance and `maxApproachTilt` allow: choices near walls.
+/// (rad) where the grasp point's tilt tolerance and `maxApproachTilt` allow: choices near walls;
+/// last the approach along the grasp point's own normal when it differs from `upright` and
+/// stays within `maxApproachTilt` (it fits recesses of the part itself).
 std::vector<LeanedPose> leanedVariants(const Pose& upright, const Pose& worldFromGraspPoint,
                                        const cell::GraspPoint& point, const cell::Bin& bin,
                                        double maxApproachTilt,

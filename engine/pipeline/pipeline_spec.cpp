@@ -20,21 +20,30 @@ std::vector<ActionStep> standardSteps() {
 
 std::string_view toString(StepTarget target) {
   switch (target) {
-    case StepTarget::Home: return "home";
-    case StepTarget::AbovePick: return "above_pick";
-    case StepTarget::PrePick: return "pre_pick";
-    case StepTarget::Pick: return "pick";
-    case StepTarget::PostPick: return "post_pick";
-    case StepTarget::Drop: return "drop";
+    case StepTarget::Home:
+      return "home";
+    case StepTarget::AbovePick:
+      return "above_pick";
+    case StepTarget::PrePick:
+      return "pre_pick";
+    case StepTarget::Pick:
+      return "pick";
+    case StepTarget::PostPick:
+      return "post_pick";
+    case StepTarget::Drop:
+      return "drop";
   }
   return "home";
 }
 
 std::string_view toString(StepTool tool) {
   switch (tool) {
-    case StepTool::None: return "none";
-    case StepTool::Grip: return "grip";
-    case StepTool::Release: return "release";
+    case StepTool::None:
+      return "none";
+    case StepTool::Grip:
+      return "grip";
+    case StepTool::Release:
+      return "release";
   }
   return "none";
 }
@@ -83,8 +92,10 @@ Result<PipelineSpec> pipelineFromJson(const Json& json) {
       binding.plugin = entry.at("plugin").string();
       auto params = entry.optional("params");
       if (!params.isNull()) {
-        if (!params.json().is_object()) params.error("must be an object");
-        else binding.params = params.json();
+        if (!params.json().is_object())
+          params.error("must be an object");
+        else
+          binding.params = params.json();
       }
       spec.services[*type] = binding;
     }
@@ -96,8 +107,8 @@ Result<PipelineSpec> pipelineFromJson(const Json& json) {
   if (steps.isNull()) {
     spec.steps = standardSteps();
   } else {
-    constexpr std::array targets{StepTarget::Home, StepTarget::AbovePick, StepTarget::PrePick, StepTarget::Pick,
-                                 StepTarget::PostPick, StepTarget::Drop};
+    constexpr std::array targets{StepTarget::Home, StepTarget::AbovePick, StepTarget::PrePick,
+                                 StepTarget::Pick, StepTarget::PostPick,  StepTarget::Drop};
     constexpr std::array tools{StepTool::None, StepTool::Grip, StepTool::Release};
     constexpr std::array motions{MotionType::Free, MotionType::Linear};
     for (auto s : steps.elements()) {
@@ -117,6 +128,15 @@ Result<PipelineSpec> pipelineFromJson(const Json& json) {
   spec.cycle.planningBudgetMs = cycle.optional("planning_budget_ms").integer(2000);
   spec.cycle.binClearance = cycle.optional("bin_clearance").number(0.15);
   spec.cycle.seed = static_cast<std::uint64_t>(cycle.optional("seed").integer(1));
+  auto recovery = root.optional("recovery");
+  if (recovery.has("agitate_bin")) {
+    auto a = recovery.at("agitate_bin");
+    BinAgitation agitation;
+    agitation.output = a.optional("output").string(agitation.output);
+    agitation.pulseSeconds = a.optional("pulse_seconds").number(agitation.pulseSeconds);
+    agitation.maxAttempts = a.optional("max_attempts").integer(agitation.maxAttempts);
+    spec.agitation = agitation;
+  }
 
   if (auto status = root.status(); !status) return std::unexpected(status.error());
   return spec;
@@ -132,17 +152,23 @@ Json toJson(const PipelineSpec& spec) {
                      {"target", std::string(toString(s.target))},
                      {"motion", std::string(toString(s.motion))},
                      {"tool", std::string(toString(s.tool))}});
-  return Json{{"format", kPipelineFormat},
-              {"name", spec.name},
-              {"services", services},
-              {"steps", steps},
-              {"cycle",
-               {{"max_grasp_attempts", spec.cycle.maxGraspAttempts},
-                {"max_consecutive_failures", spec.cycle.maxConsecutiveFailures},
-                {"speed_override", spec.cycle.speedOverride},
-                {"planning_budget_ms", spec.cycle.planningBudgetMs},
-                {"bin_clearance", spec.cycle.binClearance},
-                {"seed", spec.cycle.seed}}}};
+  Json out{{"format", kPipelineFormat},
+           {"name", spec.name},
+           {"services", services},
+           {"steps", steps},
+           {"cycle",
+            {{"max_grasp_attempts", spec.cycle.maxGraspAttempts},
+             {"max_consecutive_failures", spec.cycle.maxConsecutiveFailures},
+             {"speed_override", spec.cycle.speedOverride},
+             {"planning_budget_ms", spec.cycle.planningBudgetMs},
+             {"bin_clearance", spec.cycle.binClearance},
+             {"seed", spec.cycle.seed}}}};
+  if (spec.agitation)
+    out["recovery"] = {{"agitate_bin",
+                        {{"output", spec.agitation->output},
+                         {"pulse_seconds", spec.agitation->pulseSeconds},
+                         {"max_attempts", spec.agitation->maxAttempts}}}};
+  return out;
 }
 
 }  // namespace pdk::pipeline

@@ -3,6 +3,7 @@
 // parameters, and the action steps of one picking cycle.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,12 +55,22 @@ struct CycleSettings {
   std::uint64_t seed = 1;           ///< for every random choice of virtual services
 };
 
+/// What the cell does when parts are found but none has a grasp left: it shakes the bin (a
+/// vibrator on a robot controller output) and looks again, as cells whose parts can stand on
+/// edge or nest do.
+struct BinAgitation {
+  std::string output = "bin_vibrator";  ///< the RobotControl output wired to the vibrator
+  double pulseSeconds = 1.5;            ///< how long the output stays on
+  int maxAttempts = 3;                  ///< shakes in a row without a pick before the run ends
+};
+
 /// The whole pipeline description.
 struct PipelineSpec {
   std::string name;
   std::map<ServiceType, ServiceBinding> services;
   std::vector<ActionStep> steps;
   CycleSettings cycle;
+  std::optional<BinAgitation> agitation;  ///< "recovery.agitate_bin"; none: the run ends
 };
 
 /// The standard cycle: home, above-pick, pre-pick, pick (grip), post-pick, above-pick (lift out

@@ -36,6 +36,8 @@ nlohmann::json toJson(const CycleReport& r) {
           {"acquisition_seconds", r.acquisitionSeconds},
           {"motion_seconds", r.motionSeconds},
           {"tool_seconds", r.toolSeconds},
+          {"agitation_seconds", r.agitationSeconds},
+          {"agitated", r.agitated},
           {"compute_seconds",
            {{"capture", r.compute.capture},
             {"localization", r.compute.localization},
@@ -50,6 +52,7 @@ nlohmann::json toJson(const RunReport& r) {
   for (const auto& c : r.cycles) cycles.push_back(toJson(c));
   return {{"picks", r.picks},
           {"failed_cycles", r.failedCycles},
+          {"bin_agitations", r.agitations},
           {"bin_empty", r.binEmpty},
           {"end_reason", r.endReason},
           {"total_cycle_seconds", r.totalCycleSeconds()},

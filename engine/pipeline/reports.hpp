@@ -37,9 +37,13 @@ struct CycleReport {
   double acquisitionSeconds = 0;  ///< sensor time (cell clock)
   double motionSeconds = 0;       ///< robot time (cell clock)
   double toolSeconds = 0;         ///< gripper time (cell clock)
+  double agitationSeconds = 0;    ///< bin vibrator time after a cycle without grasps (cell clock)
+  bool agitated = false;          ///< the bin was shaken at the end of this cycle
   StageTimes compute;             ///< wall-clock compute
-  /// Cycle time on the cell clock: sensor + compute + motion + tool (they happen in sequence).
-  double cycleSeconds() const { return acquisitionSeconds + compute.total() + motionSeconds + toolSeconds; }
+  /// Cycle time on the cell clock: sensor + compute + motion + tool + agitation (in sequence).
+  double cycleSeconds() const {
+    return acquisitionSeconds + compute.total() + motionSeconds + toolSeconds + agitationSeconds;
+  }
   std::string message;
 };
 
@@ -47,7 +51,8 @@ struct CycleReport {
 struct RunReport {
   std::vector<CycleReport> cycles;
   int picks = 0;
-  int failedCycles = 0;
+  int failedCycles = 0;  ///< cycles without a pick that did not end in a bin shake
+  int agitations = 0;    ///< cycles that ended in a bin shake
   bool binEmpty = false;
   std::string endReason;
   double totalCycleSeconds() const;

@@ -1,7 +1,9 @@
 #include "engine/pipeline/runner.hpp"
 
 #include <chrono>
+#include <thread>
 
+#include "engine/core/text.hpp"
 #include "engine/pipeline/validation.hpp"
 #include "engine/robot/urdf_loader.hpp"
 
@@ -160,6 +162,7 @@ Status PipelineRunner::load(const cell::Cell& cell, const PipelineSpec& spec,
   avoid_.clear();
   cycle_ = 0;
   consecutiveFailures_ = 0;
+  agitationsWithoutPick_ = 0;
   clock_ = 0;
   loaded_ = true;
   setState(CycleState::Idle);
@@ -227,6 +230,28 @@ Status PipelineRunner::reset() {
   stopSource_ = std::stop_source();
   stopRequested_ = false;
   consecutiveFailures_ = 0;
+  // A stop or fault can leave the tool holding a part (halt keeps vacuum, magnet and jaws in
+  // their safe, holding state). The next cycle's grip needs an empty tool, so the operator's
+  // reset releases it where the robot stands, and says so.
+  if (connected_ && gripper_) {
+    if (auto tool = gripper_->state(); tool && tool->holding) {
+      const std::string part =
+          tool->heldObjectId >= 0 ? "part " + std::to_string(tool->heldObjectId) : "a part";
+      auto released = gripper_->command({ToolAction::Release}, stopSource_.get_token());
+      if (!released) {
+        const std::string message = "the tool still holds " + part +
+                                    " after the stop and could not release it (" +
+                                    released.error().message +
+                                    "); take the part off the tool by hand, then reset again";
+        log(LogLevel::Error, message);
+        return fail(released.error().code, message);
+      }
+      clock_ += released->durationSeconds;
+      log(LogLevel::Warning, "reset: the tool held " + part +
+                                 " when the cell stopped; it was released where the robot stands."
+                                 " Check that it fell clear before the next cycle");
+    }
+  }
   setState(CycleState::Idle);
   return {};
 }
@@ -532,10 +557,16 @@ CycleReport PipelineRunner::runCycle() {
   clock_ += ctx.report.acquisitionSeconds + ctx.report.compute.total();
   if (simulation_) simulation_->advanceClock(ctx.report.acquisitionSeconds + ctx.report.compute.total());
 
-  if (ctx.report.outcome == CycleOutcome::Picked || ctx.report.outcome == CycleOutcome::BinEmpty)
+  if (ctx.report.outcome == CycleOutcome::NoGrasp && ctx.report.graspsConsidered == 0)
+    agitateBin(ctx.report);
+
+  if (ctx.report.outcome == CycleOutcome::Picked || ctx.report.outcome == CycleOutcome::BinEmpty) {
     consecutiveFailures_ = 0;
-  else if (ctx.report.outcome == CycleOutcome::NoGrasp || ctx.report.outcome == CycleOutcome::PickFailed)
-    ++consecutiveFailures_;
+    agitationsWithoutPick_ = 0;
+  } else if (!ctx.report.agitated && (ctx.report.outcome == CycleOutcome::NoGrasp ||
+                                      ctx.report.outcome == CycleOutcome::PickFailed)) {
+    ++consecutiveFailures_;  // a shake is a recovery with its own limit, not a failure
+  }
   setActivity(Activity::None);
   Event finished;
   finished.type = EventType::CycleFinished;
@@ -547,6 +578,44 @@ CycleReport PipelineRunner::runCycle() {
           "Check the grasp points, the bin position and the robot's reach, then reset.");
   }
   return ctx.report;
+}
+
+void PipelineRunner::agitateBin(CycleReport& report) {
+  if (!spec_.agitation || state_ == CycleState::Faulted || stopRequested_) return;
+  const auto& agitation = *spec_.agitation;
+  if (agitationsWithoutPick_ >= agitation.maxAttempts) {
+    report.message += "; the bin was shaken " + std::to_string(agitationsWithoutPick_) +
+                      " times without a pick: take the parts out by hand";
+    return;
+  }
+  if (auto on = robot_->setOutput(agitation.output, true); !on) {
+    log(LogLevel::Warning, "cannot shake the bin: " + on.error().describe() +
+                               ". Check recovery.agitate_bin.output against the robot controller.");
+    return;
+  }
+  // The vibrator runs for the pulse on the cell's clock: simulated in a virtual cell, waited
+  // out (stop honoured) with real hardware.
+  if (simulation_) {
+    simulation_->advanceClock(agitation.pulseSeconds);
+  } else {
+    const auto until = Clock::now() + std::chrono::duration<double>(agitation.pulseSeconds);
+    while (Clock::now() < until && !stopSource_.stop_requested())
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (auto off = robot_->setOutput(agitation.output, false); !off)
+    log(LogLevel::Warning, "the bin vibrator output '" + agitation.output +
+                               "' did not switch off: " + off.error().describe());
+  ++agitationsWithoutPick_;
+  consecutiveFailures_ = 0;  // a new pile; the shakes have their own limit
+  clock_ += agitation.pulseSeconds;
+  report.agitationSeconds = agitation.pulseSeconds;
+  report.agitated = true;
+  avoid_.clear();  // the parts moved: the ones that failed may be pickable now
+  report.message += "; shook the bin (" + std::to_string(agitationsWithoutPick_) + " of " +
+                    std::to_string(agitation.maxAttempts) + ")";
+  log(LogLevel::Info, "no part had a grasp left: shook the bin for " +
+                          formatText("%.1f s", agitation.pulseSeconds) + " through output '" +
+                          agitation.output + "'");
 }
 
 RunReport PipelineRunner::run(int maxCycles, const std::function<void(const CycleReport&)>& onCycle) {
@@ -561,13 +630,17 @@ RunReport PipelineRunner::run(int maxCycles, const std::function<void(const Cycl
     if (onCycle) onCycle(report);
     run.cycles.push_back(report);
     if (report.outcome == CycleOutcome::Picked) ++run.picks;
-    if (report.outcome == CycleOutcome::NoGrasp || report.outcome == CycleOutcome::PickFailed) ++run.failedCycles;
+    if (report.agitated)
+      ++run.agitations;
+    else if (report.outcome == CycleOutcome::NoGrasp || report.outcome == CycleOutcome::PickFailed)
+      ++run.failedCycles;
     if (report.outcome == CycleOutcome::BinEmpty) {
       run.binEmpty = true;
       run.endReason = "the bin is empty";
       break;
     }
-    if (report.outcome == CycleOutcome::NoGrasp && report.graspsConsidered == 0) {
+    if (report.outcome == CycleOutcome::NoGrasp && report.graspsConsidered == 0 &&
+        !report.agitated) {
       // Every part found failed before: another cycle would see the same pile.
       run.endReason = "no pickable part left: " + std::to_string(report.posesFound) +
                       " part(s) remain, all failed earlier in this run";

@@ -54,7 +54,9 @@ class PipelineRunner {
   void requestStop();
   /// Halts robot and tool at once, aborts the cycle and faults the run.
   void emergencyStop();
-  /// Leaves Faulted (after an emergency stop or a fault) so the run can start again.
+  /// Leaves Faulted (after an emergency stop or a fault) so the run can start again. A tool still
+  /// holding a part is commanded to release it (logged as a warning); when that fails the run
+  /// stays faulted.
   Status reset();
   /// Speed override in percent (1..100) for the motions that follow; any thread (the monitor's
   /// slider). NotConnected before load().
@@ -88,6 +90,9 @@ class PipelineRunner {
   Result<std::vector<PlannedStep>> planSequence(const Grasp& grasp, const std::vector<double>& start,
                                                 const PointCloud* sceneCloud, double& planSeconds);
   bool act(CycleContext& ctx);
+  /// After a cycle whose parts had no grasp left: shakes the bin when the pipeline says so and
+  /// attempts remain, so the next cycle sees a new pile.
+  void agitateBin(CycleReport& report);
 
   std::shared_ptr<const plugin::Registry> registry_;
   cell::Cell cell_;
@@ -114,6 +119,7 @@ class PipelineRunner {
   std::set<std::int64_t> avoid_;
   int cycle_ = 0;
   int consecutiveFailures_ = 0;
+  int agitationsWithoutPick_ = 0;
   double clock_ = 0;
   bool loaded_ = false;
   bool connected_ = false;

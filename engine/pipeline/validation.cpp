@@ -79,6 +79,14 @@ std::vector<params::Issue> validatePipeline(const PipelineSpec& spec,
     issues.push_back({"cycle.speed_override", "must be between 1 and 100 %"});
   if (c.planningBudgetMs < 1) issues.push_back({"cycle.planning_budget_ms", "must be at least 1 ms"});
   if (c.binClearance < 0) issues.push_back({"cycle.bin_clearance", "must not be negative"});
+  if (const auto& a = spec.agitation) {
+    if (a->output.empty())
+      issues.push_back({"recovery.agitate_bin.output", "names no robot controller output"});
+    if (!(a->pulseSeconds > 0 && a->pulseSeconds <= 60))
+      issues.push_back({"recovery.agitate_bin.pulse_seconds", "must be above 0 and at most 60 s"});
+    if (a->maxAttempts < 1)
+      issues.push_back({"recovery.agitate_bin.max_attempts", "must be at least 1"});
+  }
 
   checkSteps(spec, cell, issues);
   if (!cell.homeJoints.empty() && !cell.dropJoints.empty() &&

@@ -27,6 +27,10 @@ class RobotControl : public virtual Service {
   virtual void halt() = 0;
   /// Speed override in percent (1..100), as on a teach pendant.
   virtual Status setSpeedOverride(double percent) = 0;
+  /// Switches a digital output of the controller (a bin vibrator, a light, a valve), as robot
+  /// controllers expose their I/O. NotSupported unless the controller has outputs; InvalidInput
+  /// naming the outputs it has when `name` is not one of them.
+  virtual Status setOutput(const std::string& name, bool on);
 };
 
 }  // namespace pdk

@@ -17,6 +17,12 @@ PathPlanning::~PathPlanning() = default;
 RobotControl::~RobotControl() = default;
 GripperControl::~GripperControl() = default;
 
+Status RobotControl::setOutput(const std::string& name, bool) {
+  return fail(ErrorCode::Unsupported,
+              "this robot controller has no digital outputs, so output '" + name +
+                  "' cannot be switched; wire the device to a controller that has them or remove "
+                  "it from the pipeline");
+}
 const std::array<ServiceType, 7>& allServiceTypes() {
   static const std::array<ServiceType, 7> all{
       ServiceType::Capture2D,    ServiceType::Capture3D,    ServiceType::Localization,

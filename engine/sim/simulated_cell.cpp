@@ -1,6 +1,7 @@
 #include "engine/sim/simulated_cell.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace pdk::sim {
 
@@ -32,6 +33,17 @@ void SimulatedCell::updateBinPoses(const std::vector<PartInstance>& settled) {
 std::uint64_t SimulatedCell::pileVersion() const {
   std::lock_guard lock(mutex_);
   return pileVersion_;
+}
+
+void SimulatedCell::agitate(double speed) {
+  std::lock_guard lock(mutex_);
+  agitation_ = std::max(agitation_.value_or(0.0), speed);
+  ++pileVersion_;
+}
+
+std::optional<double> SimulatedCell::takeAgitation() {
+  std::lock_guard lock(mutex_);
+  return std::exchange(agitation_, std::nullopt);
 }
 
 void SimulatedCell::setRobot(const std::vector<double>& joints, const Pose& worldFromTcp) {

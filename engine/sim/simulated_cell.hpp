@@ -35,6 +35,12 @@ class SimulatedCell {
   void updateBinPoses(const std::vector<PartInstance>& settled);
   /// Increases whenever a part enters or leaves the bin, so the camera knows to re-settle.
   std::uint64_t pileVersion() const;
+  /// Shakes the bin (a bin vibrator ran): the parts are kicked with speeds up to `speed` m/s
+  /// and the pile re-settles at the next capture. Pulses before that capture merge (the
+  /// strongest counts).
+  void agitate(double speed);
+  /// The agitation not yet applied to the physics, cleared by the call (the virtual camera).
+  std::optional<double> takeAgitation();
 
   /// The robot's joints and TCP pose, set by the virtual robot as it moves.
   void setRobot(const std::vector<double>& joints, const Pose& worldFromTcp);
@@ -58,6 +64,7 @@ class SimulatedCell {
   mutable std::mutex mutex_;
   std::vector<PartInstance> parts_;
   std::uint64_t pileVersion_ = 0;
+  std::optional<double> agitation_;
   std::vector<double> joints_;
   std::optional<Pose> tcp_;
   std::optional<std::int64_t> attached_;

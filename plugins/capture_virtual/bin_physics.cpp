@@ -157,6 +157,17 @@ void BinPhysics::resetPart(std::int64_t id, const Pose& worldFromModel) {
   world_->updateSingleAabb(&body);
 }
 
+void BinPhysics::kickPart(std::int64_t id, const Eigen::Vector3d& linear,
+                          const Eigen::Vector3d& angular) {
+  const auto it = bodies_.find(id);
+  if (it == bodies_.end()) return;
+  btRigidBody& body = *it->second;
+  const Eigen::Vector3d v = kScale * linear;  // Bullet works in scaled units
+  body.setLinearVelocity(btVector3(v.x(), v.y(), v.z()));
+  body.setAngularVelocity(btVector3(angular.x(), angular.y(), angular.z()));
+  body.activate(true);
+}
+
 std::optional<Pose> BinPhysics::partPose(std::int64_t id) const {
   const auto it = bodies_.find(id);
   if (it == bodies_.end()) return std::nullopt;

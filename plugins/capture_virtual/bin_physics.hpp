@@ -66,6 +66,9 @@ class BinPhysics {
   bool hasPart(std::int64_t id) const;
   /// Moves a part to `worldFromModel` and stops it.
   void resetPart(std::int64_t id, const Pose& worldFromModel);
+  /// Sets a part moving: linear (m/s) and angular (rad/s) velocity in the world frame, as a
+  /// shaking bin floor gives it.
+  void kickPart(std::int64_t id, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular);
   /// Model pose of a part in the world.
   std::optional<Pose> partPose(std::int64_t id) const;
   /// Ids of the parts in the world, ascending.

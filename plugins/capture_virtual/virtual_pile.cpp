@@ -105,6 +105,20 @@ Result<PileView> VirtualPile::update(std::stop_token stop) {
       changed = true;
     }
 
+  if (const auto speed = simulation_->takeAgitation()) {
+    // The vibrating floor throws every part up and about: up to `speed` upwards, half of it
+    // sideways, and a tumble of the same order at the part's size.
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (const auto id : physics_.partIds()) {
+      const Eigen::Vector3d linear(0.5 * *speed * unit(rng_), 0.5 * *speed * unit(rng_),
+                                   *speed * (0.75 + 0.25 * unit(rng_)));
+      const Eigen::Vector3d angular =
+          Eigen::Vector3d(unit(rng_), unit(rng_), unit(rng_)) * (*speed / 0.05);
+      physics_.kickPart(id, linear, angular);
+    }
+    changed = true;
+  }
+
   if (changed) {
     auto settled = physics_.settle(stop);
     if (!settled) return std::unexpected(settled.error());

@@ -9,6 +9,7 @@ add_library(pdk_localization_common STATIC
   scene_cloud.cpp
   icp.cpp
   verification.cpp
+  plausibility.cpp
 )
 target_link_libraries(pdk_localization_common PUBLIC pdk_engine pdk_io)
 target_compile_options(pdk_localization_common PRIVATE -Wall -Wextra)

@@ -13,6 +13,17 @@ std::uint64_t PointGrid::key(int x, int y, int z) const {
          (static_cast<std::uint64_t>(y + kOffset) << 21) | static_cast<std::uint64_t>(z + kOffset);
 }
 
+const PointGrid::Slot* PointGrid::find(std::uint64_t key) const {
+  if (slots_.empty()) return nullptr;
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);;
+       i = (i + 1) & mask) {
+    const Slot& s = slots_[i];
+    if (s.key == key) return &s;
+    if (s.key == ~std::uint64_t{0}) return nullptr;
+  }
+}
+
 Eigen::Vector3i PointGrid::cellOf(const Eigen::Vector3f& p) const {
   return {static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_)),
           static_cast<int>(std::floor(p.z() / cell_))};
@@ -28,14 +39,24 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3f>& points, float cellSize)
   }
   std::sort(keyed.begin(), keyed.end());
   order_.resize(keyed.size());
-  cells_.reserve(keyed.size() / 4 + 1);
+  std::size_t cells = 0;
+  for (std::size_t i = 0; i < keyed.size(); ++i)
+    cells += i == 0 || keyed[i].first != keyed[i - 1].first;
+  int bits = 4;
+  while ((std::size_t{1} << bits) < 2 * cells) ++bits;
+  shift_ = 64 - bits;
+  slots_.assign(std::size_t{1} << bits, Slot{});
+  const std::size_t mask = slots_.size() - 1;
   for (std::uint32_t i = 0; i < keyed.size();) {
     std::uint32_t j = i;
     while (j < keyed.size() && keyed[j].first == keyed[i].first) {
       order_[j] = keyed[j].second;
       ++j;
     }
-    cells_.emplace(keyed[i].first, std::make_pair(i, j));
+    const std::uint64_t k = keyed[i].first;
+    std::size_t slot = static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >> shift_);
+    while (slots_[slot].key != ~std::uint64_t{0}) slot = (slot + 1) & mask;
+    slots_[slot] = {k, i, j};
     i = j;
   }
 }
@@ -51,9 +72,9 @@ void PointGrid::radius(const Eigen::Vector3f& centre, float r,
   for (int x = lo.x(); x <= hi.x(); ++x)
     for (int y = lo.y(); y <= hi.y(); ++y)
       for (int z = lo.z(); z <= hi.z(); ++z) {
-        const auto it = cells_.find(key(x, y, z));
-        if (it == cells_.end()) continue;
-        for (std::uint32_t k = it->second.first; k < it->second.second; ++k) {
+        const Slot* cell = find(key(x, y, z));
+        if (cell == nullptr) continue;
+        for (std::uint32_t k = cell->begin; k < cell->end; ++k) {
           const std::uint32_t i = order_[k];
           if ((pts[i] - centre).squaredNorm() <= r2) out.push_back(i);
         }
@@ -70,9 +91,9 @@ std::int64_t PointGrid::nearest(const Eigen::Vector3f& centre, float maxDistance
   for (int x = lo.x(); x <= hi.x(); ++x)
     for (int y = lo.y(); y <= hi.y(); ++y)
       for (int z = lo.z(); z <= hi.z(); ++z) {
-        const auto it = cells_.find(key(x, y, z));
-        if (it == cells_.end()) continue;
-        for (std::uint32_t k = it->second.first; k < it->second.second; ++k) {
+        const Slot* cell = find(key(x, y, z));
+        if (cell == nullptr) continue;
+        for (std::uint32_t k = cell->begin; k < cell->end; ++k) {
           const std::uint32_t i = order_[k];
           const float d = (pts[i] - centre).squaredNorm();
           if (d <= best) {

@@ -3,7 +3,6 @@
 // cheaper to build than a kd-tree and as fast for the fixed radii ICP and voting use.
 
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -30,8 +29,16 @@ class PointGrid {
 
   const std::vector<Eigen::Vector3f>* points_ = nullptr;
   float cell_ = 1;
-  // Cell key -> [begin, end) in order_.
-  std::unordered_map<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>> cells_;
+  // Cell key -> [begin, end) in order_, in an open-addressing table (linear probing, a power
+  // of two of slots, at most half full): the queries' hot path, twice as fast as a std map.
+  struct Slot {
+    std::uint64_t key = ~std::uint64_t{0};  // all ones: free (real keys use 63 bits)
+    std::uint32_t begin = 0, end = 0;
+  };
+  const Slot* find(std::uint64_t key) const;
+
+  std::vector<Slot> slots_;
+  int shift_ = 64;
   std::vector<std::uint32_t> order_;
 };
 

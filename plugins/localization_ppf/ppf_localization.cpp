@@ -9,6 +9,7 @@
 #include "engine/cell/cell.hpp"
 #include "engine/core/guarded.hpp"
 #include "plugins/localization_common/icp.hpp"
+#include "plugins/localization_common/plausibility.hpp"
 #include "plugins/localization_common/point_grid.hpp"
 #include "plugins/localization_common/scene_cloud.hpp"
 #include "plugins/localization_common/verification.hpp"
@@ -50,6 +51,14 @@ params::Schema PpfLocalization::schema() {
       real("cluster_angle").withLabel("Cluster angle").withUnit("deg").range(1, 90)
           .defaults(30.0).inGroup("Voting").isAdvanced()
           .withDoc("Rotation difference (over the part's symmetries) within one cluster."),
+      integer("passes").withLabel("Voting passes").range(1, 4).defaults(2).inGroup("Voting")
+          .withDoc("Passes of voting, refinement and verification; each pass after the first "
+                   "votes only on the scene points that the poses accepted so far do not explain, "
+                   "so parts outvoted in a full pile get their turn."),
+      real("later_pass_support").withLabel("Minimum support after the first pass").range(0.01, 1)
+          .defaults(0.5).inGroup("Verification").isAdvanced()
+          .withDoc("min_support for poses found by the passes after the first (the larger of "
+                   "the two applies): they are voted from what is left of the scene."),
       integer("icp_iterations").withLabel("ICP iterations").range(0, 100).defaults(20)
           .inGroup("Refinement")
           .withDoc("Point-to-plane ICP iterations per hypothesis (half coarse, half fine)."),
@@ -70,6 +79,10 @@ params::Schema PpfLocalization::schema() {
       real("max_violation").withLabel("Maximum free-space violation").range(0, 1)
           .defaults(0.1).inGroup("Verification")
           .withDoc("Largest share of violating points among supported and violating ones."),
+      real("max_bin_penetration").withLabel("Maximum bin penetration").withUnit("mm")
+          .range(0, 50).defaults(3.0).inGroup("Verification")
+          .withDoc("A pose whose model surface reaches farther than this through the bin's floor "
+                   "or walls cannot be physical and is rejected (cells without a bin: no check)."),
       integer("max_results").withLabel("Maximum poses").range(1, 1000).defaults(100)
           .inGroup("Output").withDoc("Most poses returned, best first."),
       boolean("use_bin_roi").withLabel("Crop to the bin").defaults(true).inGroup("Region")
@@ -97,7 +110,10 @@ PpfSettings ppfSettingsFromJson(const nlohmann::json& p) {
   s.freeSpaceDistance = p.at("free_space_distance").get<double>() * 1e-3;
   s.minSupport = p.at("min_support").get<double>();
   s.maxViolation = p.at("max_violation").get<double>();
+  s.maxBinPenetration = p.at("max_bin_penetration").get<double>() * 1e-3;
   s.maxResults = p.at("max_results").get<int>();
+  s.passes = p.at("passes").get<int>();
+  s.laterPassSupport = p.at("later_pass_support").get<double>();
   s.useBinRoi = p.at("use_bin_roi").get<bool>();
   s.roiMargin = p.at("roi_margin").get<double>() * 1e-3;
   s.threads = p.at("threads").get<int>();
@@ -178,7 +194,7 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
   st.prepareSeconds = lap();
   if (scene->coarse.size() < 8) return out;
 
-  // Voting and clustering: pose hypotheses in the camera frame.
+  // Voting and clustering give pose hypotheses in the camera frame.
   VotingOptions vo;
   vo.referenceFraction = s_.referenceFraction;
   vo.peaksPerReference = s_.peaksPerReference;
@@ -186,10 +202,6 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
   vo.clusterAngle = s_.clusterAngle * kDeg;
   vo.maxClusters = s_.maxHypotheses;
   vo.threads = s_.threads;
-  auto hypotheses = voteAndCluster(*ppf_, coarseModel_, scene->coarse, vo, stop);
-  if (!hypotheses) return std::unexpected(hypotheses.error());
-  st.hypotheses = hypotheses->size();
-  st.votingSeconds = lap();
 
   // Refinement and verification of each hypothesis, in parallel.
   const lc::PointGrid fineGrid(scene->fine.points, static_cast<float>(4 * s_.fineSpacing));
@@ -206,92 +218,140 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
   fineIcp.iterations = std::max(1, s_.icpIterations - coarseIcp.iterations);
   fineIcp.maxDistance = 2 * s_.fineSpacing;
   fineIcp.minDistance = std::max(s_.inlierDistance, 0.75 * s_.fineSpacing);
-  const auto& hyps = *hypotheses;
-  std::vector<Detection> refined(hyps.size());
-  std::vector<char> keep(hyps.size(), 0);
-  std::vector<Stats::Trace> traces(hyps.size());
-  std::atomic<bool> aborted{false};
-#pragma omp parallel for num_threads(s_.threads) schedule(dynamic, 4)
-  for (std::size_t h = 0; h < hyps.size(); ++h) {
-    if (aborted.load(std::memory_order_relaxed)) continue;
-    if (stop.stop_requested()) {
-      aborted = true;
-      continue;
-    }
-    Pose pose = hyps[h].cameraFromModel;
-    if (s_.icpIterations > 0)
-      pose = lc::refineIcp(coarseModel_, pose, scene->coarse, coarseGrid, coarseIcp).pose;
-    const auto quick = lc::verifyPose(coarseModel_, pose, view, scene->fine, fineGrid, vopt);
-    traces[h] = {pose, quick.support(), quick.violation(), hyps[h].votes, 0};
-    if (quick.support() < 0.6 * s_.minSupport || quick.violation() > 2 * s_.maxViolation) continue;
-    if (s_.icpIterations > 0) {
-      const auto fit = lc::refineIcp(fineModel_, pose, scene->fine, fineGrid, fineIcp);
-      pose = fit.pose;
-      // A direction the surface does not constrain (along the extrusion of a profile): the
-      // part's ends decide, so slide to the best-supported offset and fit again.
-      if (fit.weakRatio < 0.05) {
-        pose = lc::slideToBestSupport(fineModel_, pose, fit.weakAxis, 0.15 * diameter,
-                                      fineModel_.spacing, view, scene->fine, fineGrid, vopt);
-        lc::IcpOptions settle = fineIcp;
-        settle.iterations = 3;
-        settle.maxDistance = settle.minDistance;
-        settle.pointWeight = 0;  // keep the slid position along the free axis
-        pose = lc::refineIcp(fineModel_, pose, scene->fine, fineGrid, settle).pose;
-      }
-    }
-    const auto v = lc::verifyPose(fineModel_, pose, view, scene->fine, fineGrid, vopt);
-    traces[h] = {pose, v.support(), v.violation(), hyps[h].votes, 1};
-    if (v.support() < s_.minSupport || v.violation() > s_.maxViolation) continue;
-    // Polish by the outline what ICP leaves free (a flat part's yaw and position), then score.
-    pose = lc::refineBySupport(fineModel_, pose, view, scene->fine, fineGrid, vopt,
-                               0.5 * s_.fineSpacing, 0.5 * kDeg, 2);
-    const auto polished = lc::verifyPose(fineModel_, pose, view, scene->fine, fineGrid, vopt);
-    if (polished.support() >= v.support()) {
-      traces[h] = {pose, polished.support(), polished.violation(), hyps[h].votes, 1};
-    } else {
-      pose = traces[h].cameraFromModel;
-    }
-    traces[h].stage = 2;
-    refined[h] = {pose, traces[h].support, traces[h].violation, hyps[h].votes};
-    keep[h] = 1;
-  }
-  if (aborted || stop.stop_requested()) return fail(ErrorCode::Aborted, "localization stopped");
-
-  // Greedy acceptance, best support first: a scene patch confirms one part only.
-  st.refineSeconds = lap();
-  std::vector<Detection> candidates;
-  for (std::size_t h = 0; h < hyps.size(); ++h)
-    if (keep[h]) candidates.push_back(refined[h]);
-  st.passedFull = candidates.size();
-  for (const auto& t : traces) st.passedQuick += t.stage >= 1;
-  if (stats) st.traces = traces;
-  std::sort(candidates.begin(), candidates.end(),
-            [](const Detection& a, const Detection& b) { return a.score > b.score; });
   lc::ClaimMask claims = view ? lc::ClaimMask(view->intrinsics()) : lc::ClaimMask();
-  for (const auto& c : candidates) {
-    bool duplicate = false;
-    for (const auto& a : out) {
-      const auto [angle, dist] =
-          lc::symmetricPoseDistance(a.cameraFromModel, c.cameraFromModel, fineModel_.symmetries);
-      if (dist < 0.2 * diameter && angle < 30 * kDeg) duplicate = true;
+  // One pass: vote on `voteCloud`, refine and verify every hypothesis in parallel, then accept
+  // greedily (best support first) into `out`; a scene patch confirms one part only.
+  auto runPass = [&](const lc::OrientedPoints& voteCloud, double minSupport) -> Status {
+    auto hypotheses = voteAndCluster(*ppf_, coarseModel_, voteCloud, vo, stop);
+    if (!hypotheses) return std::unexpected(hypotheses.error());
+    st.hypotheses += hypotheses->size();
+    st.votingSeconds += lap();
+    const auto& hyps = *hypotheses;
+    std::vector<Detection> refined(hyps.size());
+    std::vector<char> keep(hyps.size(), 0);
+    std::vector<Stats::Trace> traces(hyps.size());
+    std::atomic<bool> aborted{false};
+#pragma omp parallel for num_threads(s_.threads) schedule(dynamic, 4)
+    for (std::size_t h = 0; h < hyps.size(); ++h) {
+      if (aborted.load(std::memory_order_relaxed)) continue;
+      if (stop.stop_requested()) {
+        aborted = true;
+        continue;
+      }
+      Pose pose = hyps[h].cameraFromModel;
+      if (s_.icpIterations > 0)
+        pose = lc::refineIcp(coarseModel_, pose, scene->coarse, coarseGrid, coarseIcp).pose;
+      const auto quick = lc::verifyPose(coarseModel_, pose, view, scene->fine, fineGrid, vopt);
+      traces[h] = {pose, quick.support(), quick.violation(), hyps[h].votes, 0};
+      if (quick.support() < 0.6 * s_.minSupport || quick.violation() > 2 * s_.maxViolation)
+        continue;
+      if (s_.icpIterations > 0) {
+        const auto fit = lc::refineIcp(fineModel_, pose, scene->fine, fineGrid, fineIcp);
+        pose = fit.pose;
+        // A direction the surface does not constrain (along the extrusion of a profile): the
+        // part's ends decide, so slide to the best-supported offset and fit again.
+        if (fit.weakRatio < 0.05) {
+          pose = lc::slideToBestSupport(fineModel_, pose, fit.weakAxis, 0.15 * diameter,
+                                        fineModel_.spacing, view, scene->fine, fineGrid, vopt);
+          lc::IcpOptions settle = fineIcp;
+          settle.iterations = 3;
+          settle.maxDistance = settle.minDistance;
+          settle.pointWeight = 0;  // keep the slid position along the free axis
+          pose = lc::refineIcp(fineModel_, pose, scene->fine, fineGrid, settle).pose;
+        }
+      }
+      auto v = lc::verifyPose(fineModel_, pose, view, scene->fine, fineGrid, vopt);
+      traces[h] = {pose, v.support(), v.violation(), hyps[h].votes, 1};
+      const bool passed = v.support() >= s_.minSupport && v.violation() <= s_.maxViolation;
+      // A near miss (ICP stopped a few degrees off in the clutter) gets a coarser search by support
+      // before it is judged; clearly wrong poses are not worth it.
+      if (!passed) {
+        if (v.support() < 0.75 * s_.minSupport || v.violation() > 3 * s_.maxViolation) continue;
+        const Pose rescued = lc::refineBySupport(fineModel_, pose, view, scene->fine, fineGrid,
+                                                 vopt, 2 * s_.fineSpacing, 2 * kDeg, 3);
+        const auto r = lc::verifyPose(fineModel_, rescued, view, scene->fine, fineGrid, vopt);
+        if (r.support() < s_.minSupport || r.violation() > s_.maxViolation) continue;
+        pose = rescued;
+        v = r;
+        traces[h] = {pose, v.support(), v.violation(), hyps[h].votes, 1};
+      }
+      // Physically impossible: through the bin's floor or walls.
+      if (hasBin_ &&
+          lc::binPenetration(fineModel_, frame.worldFromCamera * pose, bin_) > s_.maxBinPenetration)
+        continue;
+      // Polish by the outline what ICP leaves free (a flat part's yaw and position), then score.
+      pose = lc::refineBySupport(fineModel_, pose, view, scene->fine, fineGrid, vopt,
+                                 0.5 * s_.fineSpacing, 0.5 * kDeg, 2);
+      const auto polished = lc::verifyPose(fineModel_, pose, view, scene->fine, fineGrid, vopt);
+      if (polished.support() >= v.support()) {
+        traces[h] = {pose, polished.support(), polished.violation(), hyps[h].votes, 1};
+      } else {
+        pose = traces[h].cameraFromModel;
+      }
+      traces[h].stage = 2;
+      refined[h] = {pose, traces[h].support, traces[h].violation, hyps[h].votes};
+      keep[h] = 1;
     }
-    if (duplicate) continue;
-    const auto v =
-        lc::verifyPose(fineModel_, c.cameraFromModel, view, scene->fine, fineGrid, vopt,
-                       view ? &claims : nullptr, false);
-    if (v.support() < s_.minSupport || v.violation() > s_.maxViolation) continue;
-    if (view)
-      lc::verifyPose(fineModel_, c.cameraFromModel, view, scene->fine, fineGrid, vopt, &claims,
-                     true);
-    Detection d = c;
-    d.score = v.support();
-    out.push_back(d);
-    if (static_cast<int>(out.size()) >= s_.maxResults) break;
+    if (aborted || stop.stop_requested()) return fail(ErrorCode::Aborted, "localization stopped");
+    st.refineSeconds += lap();
+    std::vector<Detection> candidates;
+    for (std::size_t h = 0; h < hyps.size(); ++h)
+      if (keep[h]) candidates.push_back(refined[h]);
+    st.passedFull += candidates.size();
+    for (const auto& t : traces) st.passedQuick += t.stage >= 1;
+    if (stats) st.traces.insert(st.traces.end(), traces.begin(), traces.end());
+    std::sort(candidates.begin(), candidates.end(),
+              [](const Detection& a, const Detection& b) { return a.score > b.score; });
+    for (const auto& c : candidates) {
+      bool duplicate = false;
+      for (const auto& a : out) {
+        const auto [angle, dist] =
+            lc::symmetricPoseDistance(a.cameraFromModel, c.cameraFromModel, fineModel_.symmetries);
+        if (dist < 0.2 * diameter && angle < 30 * kDeg) duplicate = true;
+      }
+      if (duplicate) continue;
+      const auto v =
+          lc::verifyPose(fineModel_, c.cameraFromModel, view, scene->fine, fineGrid, vopt,
+                         view ? &claims : nullptr, false);
+      if (v.support() < minSupport || v.violation() > s_.maxViolation) continue;
+      if (view)
+        lc::verifyPose(fineModel_, c.cameraFromModel, view, scene->fine, fineGrid, vopt, &claims,
+                       true);
+      Detection d = c;
+      d.score = v.support();
+      out.push_back(d);
+      if (static_cast<int>(out.size()) >= s_.maxResults) break;
+    }
+    st.acceptSeconds += lap();
+    return {};
+  };
+
+  if (auto r = runPass(scene->coarse, s_.minSupport); !r) return std::unexpected(r.error());
+  // Further passes vote again on what the accepted poses do not explain: the parts left get the
+  // votes (and the hypothesis slots) that the found ones took. Their poses rest on leftovers
+  // (edges of found parts among them), so they must show more of themselves to count.
+  for (int pass = 1; pass < s_.passes && view && !out.empty() &&
+                     static_cast<int>(out.size()) < s_.maxResults;
+       ++pass) {
+    lc::OrientedPoints rest;
+    const auto& k = view->intrinsics();
+    for (std::size_t i = 0; i < scene->coarse.size(); ++i) {
+      const Eigen::Vector3f& p = scene->coarse.points[i];
+      const int u = static_cast<int>(std::lround(k.fx * p.x() / p.z() + k.cx));
+      const int w = static_cast<int>(std::lround(k.fy * p.y() / p.z() + k.cy));
+      if (claims.claimed(u, w)) continue;
+      rest.points.push_back(p);
+      rest.normals.push_back(scene->coarse.normals[i]);
+    }
+    if (rest.size() < 8 || rest.size() > scene->coarse.size() * 9 / 10) break;
+    const std::size_t before = out.size();
+    if (auto r = runPass(rest, std::max(s_.minSupport, s_.laterPassSupport)); !r)
+      return std::unexpected(r.error());
+    if (out.size() == before) break;
   }
   std::sort(out.begin(), out.end(),
             [](const Detection& a, const Detection& b) { return a.score > b.score; });
   st.accepted = out.size();
-  st.acceptSeconds = lap();
   return out;
 }
 

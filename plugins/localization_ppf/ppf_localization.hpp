@@ -29,7 +29,10 @@ struct PpfSettings {
   double freeSpaceDistance = 0.005; ///< m
   double minSupport = 0.35;
   double maxViolation = 0.1;
+  double maxBinPenetration = 0.003; ///< m
   int maxResults = 100;
+  int passes = 2;
+  double laterPassSupport = 0.5;
   bool useBinRoi = true;
   double roiMargin = 0.005;         ///< m
   int threads = 2;

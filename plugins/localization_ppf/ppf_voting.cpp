@@ -22,6 +22,7 @@ struct Candidate {
   Pose pose;
   Eigen::Vector3d centre;  // model centroid in the camera frame
   int votes;
+  std::uint64_t order;     // reference index and peak rank: ties sort the same in every run
 };
 
 Pose poseOf(const PairFrame& scene, const PairFrame& model, float alpha) {
@@ -111,7 +112,8 @@ Result<std::vector<Hypothesis>> voteAndCluster(const PpfModel& ppf, const lc::Mo
           std::sort(best.begin(), best.end(), std::greater<>());
         }
       }
-      for (const auto& [votes, c] : best) {
+      for (std::size_t k = 0; k < best.size(); ++k) {
+        const auto [votes, c] = best[k];
         const std::size_t m = c / static_cast<std::size_t>(nAlpha);
         const int bin = static_cast<int>(c % static_cast<std::size_t>(nAlpha));
         const float alpha = -std::numbers::pi_v<float> + (bin + 0.5f) / alphaScale;
@@ -119,6 +121,7 @@ Result<std::vector<Hypothesis>> voteAndCluster(const PpfModel& ppf, const lc::Mo
         cand.pose = poseOf(frame, ppf.frames()[m], alpha);
         cand.centre = cand.pose * centroid.cast<double>();
         cand.votes = votes;
+        cand.order = ri * static_cast<std::size_t>(o.peaksPerReference) + k;
         mine.push_back(cand);
       }
     }
@@ -127,8 +130,10 @@ Result<std::vector<Hypothesis>> voteAndCluster(const PpfModel& ppf, const lc::Mo
 
   std::vector<Candidate> all;
   for (auto& v : perThread) all.insert(all.end(), v.begin(), v.end());
-  std::sort(all.begin(), all.end(),
-            [](const Candidate& a, const Candidate& b) { return a.votes > b.votes; });
+  // Whatever thread found a candidate, the clusters come out the same.
+  std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) {
+    return a.votes != b.votes ? a.votes > b.votes : a.order < b.order;
+  });
 
   // Greedy clustering: each candidate joins the first cluster whose representative is close.
   struct Cluster {

@@ -59,6 +59,19 @@ params::Schema VirtualRobotControl::schema() {
           .defaults(0)
           .inGroup("Fault injection")
           .withDoc("The n-th execution after connecting faults half-way (0: never)."),
+      text("bin_vibrator_output")
+          .withLabel("Bin vibrator output")
+          .defaults("bin_vibrator")
+          .inGroup("Outputs")
+          .withDoc("Digital output wired to the bin vibrator; switching it on shakes the simulated "
+                   "bin. Empty: the controller has no outputs."),
+      real("bin_vibrator_speed")
+          .withLabel("Bin vibrator strength")
+          .withUnit("m/s")
+          .range(0.01, 3)
+          .defaults(0.4)
+          .inGroup("Outputs")
+          .withDoc("Largest upward speed the vibrating floor gives a part."),
   };
 }
 
@@ -73,6 +86,8 @@ Status VirtualRobotControl::configure(const nlohmann::json& p, const ServiceCont
   limitTolerance_ = p.at("limit_tolerance").get<double>() * 0.01;
   faultProbability_ = p.at("fault_probability").get<double>();
   faultAtExecution_ = p.at("fault_at_execution").get<int>();
+  vibratorOutput_ = p.at("bin_vibrator_output").get<std::string>();
+  vibratorSpeed_ = p.at("bin_vibrator_speed").get<double>();
   rng_.seed(context.seed * 0x9E3779B97F4A7C15ull + 0x726f626f74ull);
 
   home_ = context.cell->homeJoints;
@@ -140,6 +155,19 @@ Status VirtualRobotControl::setSpeedOverride(double percent) {
     return fail(ErrorCode::InvalidInput,
                 formatText("speed override %g %% is outside 1..100 %%", percent));
   override_ = percent;
+  return {};
+}
+
+Status VirtualRobotControl::setOutput(const std::string& name, bool on) {
+  if (vibratorOutput_.empty()) return RobotControl::setOutput(name, on);
+  if (name != vibratorOutput_)
+    return fail(ErrorCode::InvalidInput, "VirtualRobotControl has no output '" + name +
+                                             "'; its only output is '" + vibratorOutput_ + "'");
+  {
+    std::lock_guard lock(mutex_);
+    if (!connected_) return fail(ErrorCode::NotConnected, "VirtualRobotControl is not connected");
+  }
+  if (on && simulation_) simulation_->agitate(vibratorSpeed_);
   return {};
 }
 

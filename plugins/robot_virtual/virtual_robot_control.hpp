@@ -7,7 +7,8 @@
 // publishing joints and TCP to the SimulatedCell each period so the virtual gripper and the GUI
 // see the robot move. real_time_factor paces the stepping against the wall clock (0: as fast as
 // possible). halt() and the stop token stop the motion within one control period. Controller
-// faults can be injected by probability or at the n-th execution.
+// faults can be injected by probability or at the n-th execution. One digital output drives the
+// cell's bin vibrator: switched on, it shakes the simulated pile.
 
 #include <atomic>
 #include <condition_variable>
@@ -34,6 +35,8 @@ class VirtualRobotControl : public RobotControl {
   Result<ExecutionResult> execute(const JointTrajectory& trajectory, std::stop_token stop) override;
   void halt() override;
   Status setSpeedOverride(double percent) override;
+  /// The bin vibrator's output: switching it on shakes the SimulatedCell's pile.
+  Status setOutput(const std::string& name, bool on) override;
 
   /// Number of execute() calls since connect(), counted for fault_at_execution.
   int executions() const { return executions_; }
@@ -53,6 +56,8 @@ class VirtualRobotControl : public RobotControl {
   double limitTolerance_ = 0.01;
   double faultProbability_ = 0;
   int faultAtExecution_ = 0;
+  std::string vibratorOutput_;
+  double vibratorSpeed_ = 0.4;
   std::mt19937_64 rng_{1};
 
   mutable std::mutex mutex_;  // guards state_ and connected_

@@ -90,10 +90,15 @@ QString GraspPage::title() const { return tr("Grasp points"); }
 
 QString GraspPage::help() const {
   return tr("Click on the part's surface to add a grasp point there; the tool approaches against "
-            "the surface normal. Edit the values in the table.");
+            "the surface normal and is drawn where it would hold the part. Edit the values in the "
+            "table.");
 }
 
-void GraspPage::activate() { scene_.showPart(table_->currentRow()); }
+void GraspPage::activate() {
+  // Start with the first grasp point selected, so its tool is drawn highlighted.
+  if (table_->currentRow() < 0 && table_->rowCount() > 0) table_->selectRow(0);
+  scene_.showPart(table_->currentRow());
+}
 
 void GraspPage::refresh() {
   filling_ = true;

@@ -14,6 +14,7 @@
 #include <QSlider>
 #include <QVBoxLayout>
 
+#include "app/view/tcp_handle.hpp"
 #include "engine/robot/robot_model.hpp"
 #include "wizard/scene_panel.hpp"
 
@@ -48,7 +49,23 @@ PosesPage::PosesPage(Document& doc, ScenePanel& scene, QWidget* parent)
   tcp_->setObjectName("tcpReadout");
   tcp_->setWordWrap(true);
   layout->addWidget(tcp_);
+  drag_ = new QLabel;
+  drag_->setObjectName("dragMessage");
+  drag_->setWordWrap(true);
+  drag_->setStyleSheet("color: #c0392b;");
+  drag_->hide();
+  layout->addWidget(drag_);
   layout->addStretch(1);
+  gui::TcpHandle* handle = scene_.tcpHandle();
+  connect(handle, &gui::TcpHandle::dragStarted, this, [this] { ++dragCount_; });
+  connect(handle, &gui::TcpHandle::dragged, this, [this](const Pose& target) {
+    if (isVisible()) scene_.tcpHandle()->setReachable(moveTcpTo(target));
+  });
+  connect(handle, &gui::TcpHandle::dragFinished, this, [this] {
+    // Back onto the robot's TCP: after an unreachable target the handle shows where it is.
+    scene_.tcpHandle()->setReachable(true);
+    placeHandle();
+  });
   connect(home_, &QRadioButton::toggled, this,
           [this](bool on) { setTarget(on ? Target::Home : Target::Drop); });
   connect(copy, &QPushButton::clicked, this, [this] {
@@ -62,8 +79,8 @@ PosesPage::PosesPage(Document& doc, ScenePanel& scene, QWidget* parent)
 QString PosesPage::title() const { return tr("Home and drop poses"); }
 
 QString PosesPage::help() const {
-  return tr("Jog the joints to the home pose (clear of the bin and the camera's view) and to the "
-            "pose where the part is dropped.");
+  return tr("Jog the joints, or drag the TCP sphere in the 3D view, to the home pose (clear of the "
+            "bin and the camera's view) and to the pose where the part is dropped.");
 }
 
 std::vector<double> PosesPage::currentJoints() const {
@@ -77,11 +94,77 @@ void PosesPage::setTarget(Target target) {
     home_->setChecked(target == Target::Home);
     drop_->setChecked(target == Target::Drop);
   }
+  drag_->hide();
   refresh();
   scene_.showJoints(currentJoints());
+  placeHandle();
 }
 
-void PosesPage::activate() { scene_.showJoints(currentJoints()); }
+void PosesPage::activate() {
+  scene_.showJoints(currentJoints());
+  placeHandle();
+}
+
+std::optional<Pose> PosesPage::currentTcp() const {
+  auto model = doc_.robotModel();
+  if (!model) return std::nullopt;
+  auto q = currentJoints();
+  q.resize(model->dof(), 0.0);
+  auto tcp = model->withTool(doc_.cell().tool.flangeFromTcp)->tcpPose(q);
+  if (!tcp) return std::nullopt;
+  return *tcp;
+}
+
+void PosesPage::placeHandle() {
+  auto* handle = scene_.tcpHandle();
+  const auto tcp = currentTcp();
+  if (!tcp || !isVisible()) {
+    if (isVisible()) handle->setVisible(false);
+    return;
+  }
+  handle->setPose(*tcp);
+  handle->setVisible(true);
+}
+
+QString PosesPage::dragMessage() const { return drag_->isHidden() ? QString() : drag_->text(); }
+
+bool PosesPage::moveTcpTo(const Pose& target) {
+  auto model = doc_.robotModel();
+  if (!model) return false;
+  std::vector<double> seed = currentJoints();
+  seed.resize(model->dof(), 0.0);
+  robot::IkOptions options;
+  options.positionTolerance = 1e-5;
+  options.orientationTolerance = 1e-4;
+  options.randomRestarts = 8;
+  auto q = model->withTool(doc_.cell().tool.flangeFromTcp)->inverseKinematics(target, seed, options);
+  if (!q) {
+    const Eigen::Vector3d p = target.translation() * 1000.0;
+    drag_->setText(tr("The robot cannot reach the TCP at x %1 mm, y %2 mm, z %3 mm with this "
+                      "orientation (%4). The joints stay as they were.")
+                       .arg(p.x(), 0, 'f', 0).arg(p.y(), 0, 'f', 0).arg(p.z(), 0, 'f', 0)
+                       .arg(QString::fromStdString(q.error().message)));
+    drag_->show();
+    return false;
+  }
+  drag_->hide();
+  const bool home = target_ == Target::Home;
+  setJoints(*q, home ? tr("Drag the home pose") : tr("Drag the drop pose"),
+            mergeKey(10 + 2 * (dragCount_ % 40) + (home ? 0 : 1)));
+  return true;
+}
+
+void PosesPage::setJoints(const std::vector<double>& q, const QString& text, int key) {
+  const bool home = target_ == Target::Home;
+  apply(text, [&](DocumentState& s) { (home ? s.cell.homeJoints : s.cell.dropJoints) = q; }, key);
+  for (std::size_t i = 0; i < spins_.size() && i < q.size(); ++i) {
+    QSignalBlocker a(spins_[i]), b(sliders_[i]);
+    spins_[i]->setValue(q[i] * kDeg);
+    sliders_[i]->setValue(static_cast<int>(std::lround(q[i] * kDeg * 10)));
+  }
+  scene_.showJoints(q);
+  showTcp();
+}
 
 void PosesPage::rebuildControls() {
   auto model = doc_.robotModel();
@@ -134,6 +217,11 @@ void PosesPage::refresh() {
     sliders_[i]->setValue(static_cast<int>(std::lround(v * kDeg * 10)));
   }
   showTcp();
+  if (isVisible()) {
+    // Undo, redo or another page changed the joints: the robot and the handle follow.
+    scene_.showJoints(q);
+    placeHandle();
+  }
 }
 
 void PosesPage::setJoint(int index, double radians) {
@@ -154,6 +242,7 @@ void PosesPage::setJoint(int index, double radians) {
   }
   scene_.showJoints(q);
   showTcp();
+  placeHandle();
 }
 
 void PosesPage::showTcp() {

@@ -15,7 +15,7 @@ function(pdk_wizard_test name source)
   add_dependencies(${name} pdk)
   # The plugins of the virtual demo cell, which the test builds again.
   foreach(plugin pdk_capture_virtual pdk_localization_virtual pdk_grasping_virtual
-                 pdk_planning_interpolation pdk_robot_virtual pdk_gripper_virtual)
+                 pdk_planning_interpolation pdk_planning_ompl pdk_robot_virtual pdk_gripper_virtual)
     if(TARGET ${plugin})
       add_dependencies(${name} ${plugin})
     endif()
@@ -31,3 +31,4 @@ endfunction()
 
 pdk_wizard_test(test_wizard_document document_test.cpp)
 pdk_wizard_test(test_wizard_e2e wizard_e2e_test.cpp)
+pdk_wizard_test(test_wizard_features wizard_features_test.cpp)

@@ -83,6 +83,39 @@ class SceneViewTest : public QObject {
              std::size_t{2500});
   }
 
+  void denseCloudIsDrawnWithLevelOfDetail() {
+    gui::SceneView view;
+    view.resize(400, 300);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    gui::CellScene scene(view);
+    PointCloud cloud;  // 200k points on a 0.2 m square: far more points than pixels from afar
+    for (int v = 0; v < 400; ++v)
+      for (int u = 0; u < 500; ++u) cloud.points.emplace_back(u * 4e-4f, v * 5e-4f, 0.5f);
+    cloud.width = 500;
+    cloud.height = 400;
+    QCOMPARE(scene.setCloud(cloud, Pose::Identity()), std::size_t{200000});
+    const Eigen::Vector3d centre(0.1, 0.1, 0.5);
+    view.setCamera(centre + Eigen::Vector3d(0, 0, 3.0), centre, Eigen::Vector3d::UnitY());
+    view.renderNow();
+    const std::size_t far = gui::SceneView::lastCloudPointsDrawn();
+    QVERIFY2(far < 200000 / 4, std::to_string(far).c_str());
+    QVERIFY2(far > 200000 / 64, std::to_string(far).c_str());  // still dense on screen
+    // Close up, the square fills the view: every point is drawn.
+    view.setCamera(centre + Eigen::Vector3d(0, 0, 0.15), centre, Eigen::Vector3d::UnitY());
+    view.renderNow();
+    QCOMPARE(gui::SceneView::lastCloudPointsDrawn(), std::size_t{200000});
+    // Switched off: every point from afar too.
+    gui::SceneView::setCloudLevelOfDetail(false);
+    gui::CellScene plain(view);
+    gui::SceneView::setCloudLevelOfDetail(true);
+    scene.clearCloud();
+    plain.setCloud(cloud, Pose::Identity());
+    view.setCamera(centre + Eigen::Vector3d(0, 0, 3.0), centre, Eigen::Vector3d::UnitY());
+    view.renderNow();
+    QCOMPARE(gui::SceneView::lastCloudPointsDrawn(), std::size_t{200000});
+  }
+
  private:
   archive::LoadedArchive archive_;
 };

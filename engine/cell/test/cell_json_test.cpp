@@ -69,6 +69,22 @@ TEST(PipelineJson, RoundTripAndErrors) {
   j["steps"][1]["target"] = "nowhere";
   EXPECT_EQ(pipeline::pipelineFromJson(j).error().message,
             "steps[1].target: 'nowhere' is not one of: home, above_pick, pre_pick, pick, post_pick, drop");
+
+  // The bin shake: absent by default, read with its defaults, round-tripped, type-checked.
+  EXPECT_FALSE(pipeline::pipelineFromJson(pipeline::toJson(spec))->agitation);
+  j = pipeline::toJson(spec);
+  j["recovery"] = {{"agitate_bin", {{"pulse_seconds", 2.5}}}};
+  auto shaken = pipeline::pipelineFromJson(j);
+  ASSERT_TRUE(shaken) << shaken.error().message;
+  ASSERT_TRUE(shaken->agitation);
+  EXPECT_EQ(shaken->agitation->output, "bin_vibrator");
+  EXPECT_EQ(shaken->agitation->pulseSeconds, 2.5);
+  EXPECT_EQ(shaken->agitation->maxAttempts, 3);
+  EXPECT_EQ(pipeline::toJson(*pipeline::pipelineFromJson(pipeline::toJson(*shaken))),
+            pipeline::toJson(*shaken));
+  j["recovery"]["agitate_bin"]["max_attempts"] = "many";
+  EXPECT_NE(pipeline::pipelineFromJson(j).error().message.find("recovery.agitate_bin.max_attempts"),
+            std::string::npos);
 }
 
 }  // namespace

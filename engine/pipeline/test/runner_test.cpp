@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <future>
 #include <thread>
 
@@ -116,6 +117,18 @@ TEST_F(RunnerTest, InconsistentStepsAndCellAreReported) {
                           "cell.part.grasp_points: the part has no grasp points; add at least one"));
 }
 
+TEST_F(RunnerTest, BadBinShakeSettingsAreReported) {
+  auto spec = makeSpec();
+  spec.agitation = BinAgitation{"", 0.0, 0};
+  const auto issues = describeAll(validatePipeline(spec, *registry, makeCell()));
+  EXPECT_THAT(issues, ::testing::Contains(
+                          "recovery.agitate_bin.output: names no robot controller output"));
+  EXPECT_THAT(issues, ::testing::Contains(
+                          "recovery.agitate_bin.pulse_seconds: must be above 0 and at most 60 s"));
+  EXPECT_THAT(issues,
+              ::testing::Contains("recovery.agitate_bin.max_attempts: must be at least 1"));
+}
+
 TEST_F(RunnerTest, LoadRefusesAnInvalidPipelineWithEveryIssue) {
   PipelineRunner runner(registry);
   auto spec = makeSpec();
@@ -205,6 +218,68 @@ TEST_F(RunnerTest, FailedGripSkipsThePartAndGoesOn) {
   EXPECT_EQ(runner.state(), CycleState::Idle);
 }
 
+TEST_F(RunnerTest, NoGraspLeftShakesTheBinAndTheRunGoesOn) {
+  TestWorld::get().reset(2);
+  TestWorld::get().unplannable = {0};
+  TestWorld::get().shakeFrees = true;
+  PipelineRunner runner(registry);
+  auto spec = makeSpec();
+  spec.agitation = BinAgitation{};
+  ASSERT_TRUE(runner.load(makeCell(), spec, "."));
+  const auto report = runner.run(0);
+  EXPECT_TRUE(report.binEmpty) << report.endReason;
+  EXPECT_EQ(report.picks, 2);
+  EXPECT_EQ(report.agitations, 1);
+  const std::vector<std::pair<std::string, bool>> pulse{{"bin_vibrator", true},
+                                                        {"bin_vibrator", false}};
+  EXPECT_EQ(TestWorld::get().outputs, pulse);
+  const auto shaken = std::find_if(report.cycles.begin(), report.cycles.end(),
+                                   [](const CycleReport& c) { return c.agitated; });
+  ASSERT_NE(shaken, report.cycles.end());
+  EXPECT_EQ(shaken->outcome, CycleOutcome::NoGrasp);
+  EXPECT_DOUBLE_EQ(shaken->agitationSeconds, 1.5);
+  EXPECT_NE(shaken->message.find("shook the bin (1 of 3)"), std::string::npos) << shaken->message;
+}
+
+TEST_F(RunnerTest, BinShakesStopAtTheirLimitAndTheRunEnds) {
+  TestWorld::get().reset(1);
+  TestWorld::get().unplannable = {0};  // shaking does not help
+  PipelineRunner runner(registry);
+  auto spec = makeSpec();
+  spec.agitation = BinAgitation{};
+  spec.agitation->maxAttempts = 2;
+  ASSERT_TRUE(runner.load(makeCell(), spec, "."));
+  const auto report = runner.run(0);
+  EXPECT_FALSE(report.binEmpty);
+  EXPECT_EQ(report.agitations, 2);
+  EXPECT_EQ(TestWorld::get().outputs.size(), 4u);
+  EXPECT_EQ(runner.state(), CycleState::Idle);  // shakes are no failures: no fault
+  EXPECT_EQ(report.endReason,
+            "no pickable part left: 1 part(s) remain, all failed earlier in this run");
+  EXPECT_NE(report.cycles.back().message.find("shaken 2 times without a pick"), std::string::npos)
+      << report.cycles.back().message;
+}
+
+TEST_F(RunnerTest, AMissingVibratorOutputIsAWarningNotAShake) {
+  TestWorld::get().reset(1);
+  TestWorld::get().unplannable = {0};
+  PipelineRunner runner(registry);
+  Recorder recorder;
+  runner.addObserver(recorder.observer());
+  auto spec = makeSpec();
+  spec.agitation = BinAgitation{};
+  spec.agitation->output = "no_such_output";
+  ASSERT_TRUE(runner.load(makeCell(), spec, "."));
+  const auto report = runner.run(0);
+  EXPECT_EQ(report.agitations, 0);
+  EXPECT_TRUE(TestWorld::get().outputs.empty());
+  const bool warned = std::any_of(recorder.events.begin(), recorder.events.end(), [](const Event& e) {
+    return e.message.find("cannot shake the bin") != std::string::npos &&
+           e.message.find("no_such_output") != std::string::npos;
+  });
+  EXPECT_TRUE(warned);
+}
+
 TEST_F(RunnerTest, ConsecutiveFailuresFaultTheRun) {
   TestWorld::get().ungrippable = {0, 1, 2};
   PipelineRunner runner(registry);
@@ -246,6 +321,32 @@ TEST_F(RunnerTest, EmergencyStopHaltsAMotionInProgress) {
   EXPECT_TRUE(runner.reset());
   TestWorld::get().motionWallTime = std::chrono::milliseconds(0);
   EXPECT_EQ(runner.runCycle().outcome, CycleOutcome::Picked);
+}
+
+TEST_F(RunnerTest, ResetAfterAnEmergencyStopWhileCarryingReleasesThePart) {
+  TestWorld::get().carryWallTime = std::chrono::milliseconds(5000);
+  PipelineRunner runner(registry);
+  Recorder recorder;
+  runner.addObserver(recorder.observer());
+  ASSERT_TRUE(runner.load(makeCell(), makeSpec(), "."));
+  auto running = std::async(std::launch::async, [&] { return runner.runCycle(); });
+  while (TestWorld::get().carryMotions == 0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  runner.emergencyStop();
+  EXPECT_EQ(running.get().outcome, CycleOutcome::Aborted);
+  ASSERT_TRUE(TestWorld::get().held.has_value());  // halt keeps the part on the tool
+
+  ASSERT_TRUE(runner.reset());
+  EXPECT_EQ(runner.state(), CycleState::Idle);
+  EXPECT_FALSE(TestWorld::get().held.has_value());
+  const auto told = std::find_if(recorder.events.begin(), recorder.events.end(), [](const Event& e) {
+    return e.type == EventType::Log && e.message.find("held part 0") != std::string::npos;
+  });
+  EXPECT_NE(told, recorder.events.end()) << "the operator is not told about the held part";
+
+  TestWorld::get().carryWallTime = std::chrono::milliseconds(0);
+  const auto next = runner.runCycle();
+  EXPECT_EQ(next.outcome, CycleOutcome::Picked) << next.message;
 }
 
 TEST_F(RunnerTest, PauseHoldsAtTheNextStepAndResumeGoesOn) {

@@ -22,6 +22,10 @@ struct TestWorld {
   bool robotFault = false;
   std::atomic<int> executions{0};
   std::chrono::milliseconds motionWallTime{0};  ///< real time a motion takes (for stop tests)
+  std::chrono::milliseconds carryWallTime{0};   ///< real time a motion takes while a part is held
+  std::atomic<int> carryMotions{0};             ///< motions started while a part was held
+  std::vector<std::pair<std::string, bool>> outputs;  ///< robot outputs switched, in order
+  bool shakeFrees = false;  ///< the bin vibrator makes every unplannable part plannable
 
   static TestWorld& get() {
     static TestWorld world;
@@ -37,6 +41,10 @@ struct TestWorld {
     robotFault = false;
     executions = 0;
     motionWallTime = std::chrono::milliseconds(0);
+    carryWallTime = std::chrono::milliseconds(0);
+    carryMotions = 0;
+    outputs.clear();
+    shakeFrees = false;
   }
 };
 
@@ -125,8 +133,11 @@ class TestRobot : public RobotControl {
   Result<JointState> jointState() override { return JointState{q_, {}}; }
   Result<ExecutionResult> execute(const JointTrajectory& t, std::stop_token stop) override {
     auto& world = TestWorld::get();
+    const bool carrying = world.held.has_value();
+    const auto end =
+        std::chrono::steady_clock::now() + (carrying ? world.carryWallTime : world.motionWallTime);
     ++world.executions;
-    const auto end = std::chrono::steady_clock::now() + world.motionWallTime;
+    if (carrying) ++world.carryMotions;
     while (std::chrono::steady_clock::now() < end) {
       if (stop.stop_requested() || halted_) return fail(ErrorCode::Aborted, "test: motion halted");
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -138,6 +149,13 @@ class TestRobot : public RobotControl {
   void halt() override { halted_ = true; }
   Status setSpeedOverride(double percent) override {
     speed_ = percent;
+    return {};
+  }
+  Status setOutput(const std::string& name, bool on) override {
+    auto& world = TestWorld::get();
+    if (name != "bin_vibrator") return fail(ErrorCode::InvalidInput, "test: no output " + name);
+    world.outputs.emplace_back(name, on);
+    if (on && world.shakeFrees) world.unplannable.clear();
     return {};
   }
 
@@ -154,6 +172,9 @@ class TestGripper : public GripperControl {
   Result<ToolResult> command(const ToolCommand& command, std::stop_token) override {
     auto& world = TestWorld::get();
     if (command.action == ToolAction::Grip) {
+      if (world.held)  // like a real tool: one part at a time
+        return fail(ErrorCode::InvalidInput,
+                    "test: the gripper already holds part " + std::to_string(*world.held));
       const auto id = *world.candidate;
       if (world.ungrippable.contains(id)) return fail(ErrorCode::LostPart, "test: no vacuum");
       world.held = id;
@@ -169,6 +190,7 @@ class TestGripper : public GripperControl {
   Result<ToolState> state() override {
     ToolState s;
     s.holding = TestWorld::get().held.has_value();
+    s.heldObjectId = TestWorld::get().held.value_or(-1);
     return s;
   }
   void halt() override {}

@@ -93,7 +93,10 @@ TEST(HatMesh, GraspPointsOfTheDemoCellLieOnItsCrown) {
   EXPECT_NEAR(inside.pose.translation().z(), 0.025 - 0.002, 1e-9);
   for (const auto* g : {&top, &inside}) {
     EXPECT_DOUBLE_EQ(g->approachDistance, 0.08);
-    EXPECT_DOUBLE_EQ(g->tiltTolerance, 0.6);
+    // Inside the vacuum cup's 30 deg seal (VirtualGripper's default): a grasp tilted further
+    // from the surface would be planned and then fail to build up vacuum.
+    EXPECT_DOUBLE_EQ(g->tiltTolerance, 0.5);
+    EXPECT_LT(g->tiltTolerance, 30 * std::numbers::pi / 180);
     EXPECT_DOUBLE_EQ(g->rotationTolerance, std::numbers::pi);  // 3.1416 in cell.json, clamped to pi
   }
   EXPECT_GT(top.priority, inside.priority);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include "plugins/capture_virtual/mesh_loader.hpp"
 #include "plugins/capture_virtual/pile_generator.hpp"
 #include "plugins/capture_virtual/test/test_cell.hpp"
+#include "plugins/capture_virtual/virtual_pile.hpp"
 
 namespace pdk::capture_virtual {
 namespace {
@@ -168,6 +170,44 @@ TEST(BinPhysics, APartDroppedOnTheFloorComesToRestOnIt) {
   // Dropped upright: it stands on its flanges, the model origin on the floor.
   EXPECT_NEAR(rest.translation().z(), cell.bin.pose.translation().z(), 0.001);
   EXPECT_NEAR(rest.linear().col(2).z(), 1.0, 1e-3);
+}
+
+TEST(VirtualPile, AShakenBinTopplesAPartStandingOnItsEnd) {
+  // A hat channel standing on its 80 x 25 mm end offers no face a vacuum cup can reach from
+  // above; the bin vibrator (SimulatedCell::agitate) must knock it over, inside the bin.
+  const cell::Cell cell = test::demoCell();
+  auto simulation = std::make_shared<sim::SimulatedCell>();
+  Pose standing = cell.bin.pose;
+  standing.translate(Eigen::Vector3d(0, 0, 0.0605));  // half the 120 mm length, plus 0.5 mm
+  standing.rotate(Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitY()));
+  Pose flat = cell.bin.pose;  // a second part lying on its flanges away from the first
+  flat.translate(Eigen::Vector3d(0.15, 0.1, 0.0005));
+  simulation->setParts({{0, standing, sim::PartState::InBin}, {1, flat, sim::PartState::InBin}});
+  PileSettings settings;
+  settings.seed = 3;
+  VirtualPile pile(cell.bin, hatModel(), {}, settings, simulation);
+  ASSERT_TRUE(pile.initialize({}));           // adopts the two parts
+  simulation->setParts(simulation->parts());  // a new pile version: settle it as it is
+  ASSERT_TRUE(pile.update({}));
+  auto upright = [&](std::int64_t id) {
+    return std::abs(pile.physics().partPose(id)->linear().col(0).z());  // 1: the end is down
+  };
+  ASSERT_GT(upright(0), 0.95) << "the part did not stand on its end before the shake";
+
+  // The pipeline shakes up to three times; the part must be down by then, the pile at rest.
+  int shakes = 0;
+  while (upright(0) > 0.5 && shakes < 3) {
+    simulation->agitate(0.4);
+    ++shakes;
+    auto view = pile.update({});
+    ASSERT_TRUE(view) << view.error().describe();
+    EXPECT_TRUE(pile.lastSettle().atRest);
+    EXPECT_GT(pile.lastSettle().steps, 0);
+    EXPECT_FALSE(simulation->takeAgitation());  // applied once
+    EXPECT_EQ(view->inBin.size(), 2u);
+  }
+  EXPECT_LT(upright(0), 0.5) << "still standing after " << shakes << " shakes";
+  expectInsideTheBin(pile.physics());
 }
 
 }  // namespace

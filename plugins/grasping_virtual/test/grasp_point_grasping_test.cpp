@@ -167,6 +167,37 @@ TEST(VirtualGrasping, GraspsThatPlungeIntoANeighbourAreRejected) {
   EXPECT_FALSE(g.computeGrasps(request, {})->empty());
 }
 
+TEST(VirtualGrasping, AToolAlongTheNormalFitsTheCrownOfATiltedUpsideDownPart) {
+  // Upside down and tilted 0.3 rad about the channel's length: straightened to the vertical, a
+  // 17 mm tool clips the crown's inner walls (18 mm from the channel's axis); along the crown's
+  // own normal it fits between them, and that candidate must be offered.
+  const auto c = hatCell();
+  auto g = configured(c, {{"tool_radius", 17.0}});
+  const ObjectPose hat = part(8, {0, 0, 0.03}, {kPi + 0.3, 0, 0}, c);
+  Frame frame;
+  for (double x = -0.06; x <= 0.06; x += 0.002)
+    for (double z = 0.0; z <= 0.023; z += 0.002)
+      for (double y : {-0.018, 0.018})
+        frame.cloud.points.push_back((hat.pose * Eigen::Vector3d(x, y, z)).cast<float>());
+  frame.cloud.width = frame.cloud.points.size();
+  frame.cloud.height = 1;
+  GraspRequest request;
+  request.frame = &frame;
+  request.objects = {hat};
+  const auto grasps = *g.computeGrasps(request, {});
+  ASSERT_FALSE(grasps.empty()) << (g.rejections().empty() ? "" : g.rejections()[0]);
+  const Eigen::Vector3d normal = (hat.pose * c.part.graspPoints[1].pose).linear().col(2);
+  const Eigen::Vector3d down = -c.bin.pose.linear().col(2);
+  bool alongNormal = false;
+  for (const auto& variant : grasps) {
+    EXPECT_EQ(variant.graspPointIndex, 1);
+    const Eigen::Vector3d approach = variant.tcpPose.linear().col(2);
+    EXPECT_LT(approach.dot(down), std::cos(0.05)) << "a vertical tool clips the crown's walls";
+    alongNormal = alongNormal || approach.dot(normal) > 1 - 1e-9;
+  }
+  EXPECT_TRUE(alongNormal);
+}
+
 TEST(VirtualGrasping, OrderFollowsTheStrategyAndSkipsAvoidedParts) {
   const auto c = hatCell();
   GraspRequest request;

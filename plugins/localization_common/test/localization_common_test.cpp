@@ -8,6 +8,7 @@
 
 #include "plugins/localization_common/icp.hpp"
 #include "plugins/localization_common/model_cloud.hpp"
+#include "plugins/localization_common/plausibility.hpp"
 #include "plugins/localization_common/point_grid.hpp"
 #include "plugins/localization_common/roi.hpp"
 #include "plugins/localization_common/scene_cloud.hpp"
@@ -75,6 +76,31 @@ TEST(Roi, KeepsTheBinsInnerVolume) {
   EXPECT_FALSE(roi->contains(cam(1.0, 0.0, 0.8)));  // far above the rim
   bin.innerSize = Eigen::Vector3d::Zero();
   EXPECT_FALSE(binRoi(bin, worldFromCamera, 0, 0, 0));
+}
+
+TEST(Plausibility, MeasuresHowFarAPoseReachesThroughTheBin) {
+  cell::Bin bin;  // 0.6 x 0.4 x 0.25 m
+  bin.pose = Pose::Identity();
+  bin.pose.translation() = Eigen::Vector3d(1, 0, 0.4);
+  ModelCloud box;  // a 40 x 20 x 10 mm block's corners, model origin at its bottom centre
+  for (float x : {-0.02f, 0.02f})
+    for (float y : {-0.01f, 0.01f})
+      for (float z : {0.0f, 0.01f}) box.points.emplace_back(x, y, z);
+  Pose onFloor = Pose::Identity();
+  onFloor.translation() = Eigen::Vector3d(1, 0, 0.4);
+  EXPECT_NEAR(binPenetration(box, onFloor, bin), 0.0, 1e-6);
+  Pose sunk = onFloor;
+  sunk.translation().z() -= 0.008;
+  EXPECT_NEAR(binPenetration(box, sunk, bin), 0.008, 1e-5);
+  Pose throughWall = onFloor;
+  throughWall.translation().x() += 0.3 - 0.02 + 0.005;  // 5 mm past the +x wall
+  EXPECT_NEAR(binPenetration(box, throughWall, bin), 0.005, 1e-5);
+  Pose tipped = onFloor;  // standing on its end, lower half below the floor
+  tipped.linear() =
+      Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  EXPECT_NEAR(binPenetration(box, tipped, bin), 0.02, 1e-5);
+  bin.innerSize = Eigen::Vector3d::Zero();  // no bin: nothing to penetrate
+  EXPECT_EQ(binPenetration(box, sunk, bin), 0.0);
 }
 
 TEST(PointGrid, FindsNeighboursAsBruteForce) {

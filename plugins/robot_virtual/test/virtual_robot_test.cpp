@@ -283,3 +283,31 @@ TEST(TrajectoryCheck, RetimingScalesTimesAndVelocities) {
   EXPECT_DOUBLE_EQ(slow.points[1].velocities[0], 1.0);
   EXPECT_DOUBLE_EQ(slow.points[1].positions[0], 1.0);
 }
+
+TEST(VirtualRobotControl, TheBinVibratorOutputShakesTheSimulatedBin) {
+  Fixture f;
+  EXPECT_EQ(f.robot->setOutput("bin_vibrator", true).error().code, ErrorCode::NotConnected);
+  ASSERT_TRUE(f.robot->connect({}));
+  const auto version = f.simulation->pileVersion();
+  ASSERT_TRUE(f.robot->setOutput("bin_vibrator", true));
+  ASSERT_TRUE(f.robot->setOutput("bin_vibrator", false));
+  EXPECT_GT(f.simulation->pileVersion(), version);
+  const auto shake = f.simulation->takeAgitation();
+  ASSERT_TRUE(shake);
+  EXPECT_DOUBLE_EQ(*shake, 0.4);  // the default strength
+  // Another name is refused with the output the controller has.
+  const auto other = f.robot->setOutput("gripper_valve", true);
+  ASSERT_FALSE(other);
+  EXPECT_EQ(other.error().code, ErrorCode::InvalidInput);
+  EXPECT_NE(other.error().message.find("'bin_vibrator'"), std::string::npos);
+  EXPECT_FALSE(f.simulation->takeAgitation());
+}
+
+TEST(VirtualRobotControl, WithoutOutputsSwitchingOneIsUnsupported) {
+  Fixture f(nlohmann::json{{"bin_vibrator_output", ""}});
+  ASSERT_TRUE(f.robot->connect({}));
+  const auto status = f.robot->setOutput("bin_vibrator", true);
+  ASSERT_FALSE(status);
+  EXPECT_EQ(status.error().code, ErrorCode::Unsupported);
+  EXPECT_FALSE(f.simulation->takeAgitation());
+}
