@@ -27,4 +27,11 @@ if(PDK_BUILD_TESTS AND TARGET pdk_capture_virtual_core)
                         pdk_capture_virtual_core GTest::gtest_main)
   target_compile_definitions(test_localization_ppf PRIVATE PDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(test_localization_ppf)
+  add_executable(test_localization_opencv_ppf test/opencv_ppf_test.cpp)
+  target_link_libraries(test_localization_opencv_ppf PRIVATE pdk_localization_opencv_ppf_core
+                        pdk_capture_virtual_core GTest::gtest_main)
+  target_compile_definitions(test_localization_opencv_ppf
+                             PRIVATE PDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # One process for all its tests: they share one trained detector (training is the slow part).
+  add_test(NAME test_localization_opencv_ppf COMMAND test_localization_opencv_ppf)
 endif()
