@@ -106,15 +106,20 @@ Result<PileView> VirtualPile::update(std::stop_token stop) {
     }
 
   if (const auto speed = simulation_->takeAgitation()) {
-    // The vibrating floor throws every part up and about: up to `speed` upwards, half of it
-    // sideways, and a tumble of the same order at the part's size.
+    // A vibrating floor throws every part up and about, again and again: up to `speed` upwards,
+    // half of it sideways, a tumble of the same order at the part's size, kShakes times a tenth
+    // of a second apart; parts that lean on or lie in each other come apart that way.
+    constexpr int kShakes = 5;
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    for (const auto id : physics_.partIds()) {
-      const Eigen::Vector3d linear(0.5 * *speed * unit(rng_), 0.5 * *speed * unit(rng_),
-                                   *speed * (0.75 + 0.25 * unit(rng_)));
-      const Eigen::Vector3d angular =
-          Eigen::Vector3d(unit(rng_), unit(rng_), unit(rng_)) * (*speed / 0.05);
-      physics_.kickPart(id, linear, angular);
+    for (int shake = 0; shake < kShakes; ++shake) {
+      for (const auto id : physics_.partIds()) {
+        const Eigen::Vector3d linear(0.5 * *speed * unit(rng_), 0.5 * *speed * unit(rng_),
+                                     *speed * (0.75 + 0.25 * unit(rng_)));
+        const Eigen::Vector3d angular =
+            Eigen::Vector3d(unit(rng_), unit(rng_), unit(rng_)) * (*speed / 0.05);
+        physics_.kickPart(id, linear, angular);
+      }
+      physics_.step(static_cast<int>(physics_.settings().rateHz / 10));
     }
     changed = true;
   }
