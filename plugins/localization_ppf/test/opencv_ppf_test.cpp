@@ -8,47 +8,16 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/cell/cell_json.hpp"
-#include "engine/sim/simulated_cell.hpp"
-#include "plugins/capture_virtual/virtual_capture.hpp"
 #include "plugins/localization_common/model_cloud.hpp"
 #include "plugins/localization_ppf/opencv_ppf_localization.hpp"
+#include "plugins/localization_ppf/test/demo_scene.hpp"
 
 namespace pdk::plugins::localization_ppf {
 namespace {
 
-const std::filesystem::path kDemo = std::filesystem::path(PDK_SOURCE_DIR) / "resources/cells/demo";
-
-const cell::Cell& demoCell() {
-  static const cell::Cell cell = [] {
-    std::ifstream in(kDemo / "cell.json");
-    return cell::cellFromJson(nlohmann::json::parse(in)).value();
-  }();
-  return cell;
-}
-
-ServiceContext demoContext() {
-  ServiceContext context;
-  context.cell = &demoCell();
-  context.dataDir = kDemo;
-  return context;
-}
-
-/// A frame of `parts` parts from VirtualCapture, exact depth (no sensor noise) unless `noise`.
-Frame render(int parts, std::int64_t seed, double noise = 0.0) {
-  capture_virtual::VirtualCapture camera;
-  ServiceContext context = demoContext();
-  context.simulation = std::make_shared<sim::SimulatedCell>();
-  context.seed = static_cast<std::uint64_t>(seed);
-  const auto params = params::withDefaults(
-      capture_virtual::VirtualCapture::schema(),
-      {{"part_count", parts}, {"seed", seed}, {"noise_coefficient", noise}, {"render_threads", 2}});
-  EXPECT_TRUE(camera.configure(params, context));
-  EXPECT_TRUE(camera.connect({}));
-  auto frame = camera.capture3D({});
-  EXPECT_TRUE(frame.has_value()) << (frame ? "" : frame.error().describe());
-  return frame ? std::move(*frame) : Frame{};
-}
+using test::demoCell;
+using test::demoContext;
+using test::render;
 
 /// One detector shared by the tests, which ctest runs in one process. The model is sampled at
 /// 10 % of the diameter instead of the default 5 %: a quarter of the points, a sixteenth of the
