@@ -2,6 +2,8 @@
 
 #include <numbers>
 
+#include "engine/core/text.hpp"
+
 namespace pdk::motion {
 
 namespace {
@@ -49,6 +51,17 @@ LinearOptions linearOptionsFrom(const params::Json& values) {
 
 double samplePeriodFrom(const params::Json& values) {
   return values.at("sample_period").get<double>() * 1e-3;
+}
+
+Status withinPlanningBudget(const std::stop_token& stop,
+                            std::chrono::steady_clock::time_point deadline,
+                            std::chrono::milliseconds budget, const char* advice) {
+  if (stop.stop_requested()) return fail(ErrorCode::Aborted, "planning cancelled");
+  if (std::chrono::steady_clock::now() > deadline)
+    return fail(ErrorCode::PlanningFailed,
+                formatText("planning time-out after %lld ms%s", static_cast<long long>(budget.count()),
+                           advice));
+  return {};
 }
 
 }  // namespace pdk::motion

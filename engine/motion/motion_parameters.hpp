@@ -2,6 +2,9 @@
 // The parameters every planner that follows straight TCP lines and samples its trajectory
 // shares, declared once so that their names, units, ranges and defaults agree between plugins.
 
+#include <chrono>
+#include <stop_token>
+
 #include "engine/motion/linear_motion.hpp"
 #include "engine/params/schema.hpp"
 
@@ -15,5 +18,11 @@ LinearOptions linearOptionsFrom(const params::Json& values);
 
 /// The trajectory's sample period in seconds from the same parameters.
 double samplePeriodFrom(const params::Json& values);
+
+/// What a planner asks between steps: Aborted when `stop` is requested, PlanningFailed naming the
+/// `budget` and the planner's `advice` once `deadline` has passed, success otherwise.
+Status withinPlanningBudget(const std::stop_token& stop,
+                            std::chrono::steady_clock::time_point deadline,
+                            std::chrono::milliseconds budget, const char* advice);
 
 }  // namespace pdk::motion

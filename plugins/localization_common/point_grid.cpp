@@ -65,43 +65,22 @@ void PointGrid::radius(const Eigen::Vector3f& centre, float r,
                        std::vector<std::uint32_t>& out) const {
   out.clear();
   if (empty()) return;
-  const auto lo = cellOf(centre - Eigen::Vector3f::Constant(r));
-  const auto hi = cellOf(centre + Eigen::Vector3f::Constant(r));
   const float r2 = r * r;
-  const auto& pts = *points_;
-  for (int x = lo.x(); x <= hi.x(); ++x)
-    for (int y = lo.y(); y <= hi.y(); ++y)
-      for (int z = lo.z(); z <= hi.z(); ++z) {
-        const Slot* cell = find(key(x, y, z));
-        if (cell == nullptr) continue;
-        for (std::uint32_t k = cell->begin; k < cell->end; ++k) {
-          const std::uint32_t i = order_[k];
-          if ((pts[i] - centre).squaredNorm() <= r2) out.push_back(i);
-        }
-      }
+  visitNear(centre, r, [&](std::uint32_t i, float d) {
+    if (d <= r2) out.push_back(i);
+  });
 }
 
 std::int64_t PointGrid::nearest(const Eigen::Vector3f& centre, float maxDistance) const {
   if (empty()) return -1;
-  const auto lo = cellOf(centre - Eigen::Vector3f::Constant(maxDistance));
-  const auto hi = cellOf(centre + Eigen::Vector3f::Constant(maxDistance));
   float best = maxDistance * maxDistance;
   std::int64_t bestIndex = -1;
-  const auto& pts = *points_;
-  for (int x = lo.x(); x <= hi.x(); ++x)
-    for (int y = lo.y(); y <= hi.y(); ++y)
-      for (int z = lo.z(); z <= hi.z(); ++z) {
-        const Slot* cell = find(key(x, y, z));
-        if (cell == nullptr) continue;
-        for (std::uint32_t k = cell->begin; k < cell->end; ++k) {
-          const std::uint32_t i = order_[k];
-          const float d = (pts[i] - centre).squaredNorm();
-          if (d <= best) {
-            best = d;
-            bestIndex = i;
-          }
-        }
-      }
+  visitNear(centre, maxDistance, [&](std::uint32_t i, float d) {
+    if (d <= best) {
+      best = d;
+      bestIndex = i;
+    }
+  });
   return bestIndex;
 }
 

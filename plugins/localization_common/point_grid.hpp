@@ -36,6 +36,24 @@ class PointGrid {
     std::uint32_t begin = 0, end = 0;
   };
   const Slot* find(std::uint64_t key) const;
+  /// Calls `visit(index, squaredDistance)` for every point in the cells the cube of half-edge
+  /// `reach` around `centre` touches.
+  template <class Visit>
+  void visitNear(const Eigen::Vector3f& centre, float reach, Visit&& visit) const {
+    const auto lo = cellOf(centre - Eigen::Vector3f::Constant(reach));
+    const auto hi = cellOf(centre + Eigen::Vector3f::Constant(reach));
+    const auto& pts = *points_;
+    for (int x = lo.x(); x <= hi.x(); ++x)
+      for (int y = lo.y(); y <= hi.y(); ++y)
+        for (int z = lo.z(); z <= hi.z(); ++z) {
+          const Slot* cell = find(key(x, y, z));
+          if (cell == nullptr) continue;
+          for (std::uint32_t k = cell->begin; k < cell->end; ++k) {
+            const std::uint32_t i = order_[k];
+            visit(i, (pts[i] - centre).squaredNorm());
+          }
+        }
+  }
 
   std::vector<Slot> slots_;
   int shift_ = 64;

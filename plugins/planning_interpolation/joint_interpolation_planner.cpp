@@ -85,13 +85,8 @@ Status JointInterpolationPlanner::configure(const nlohmann::json& p,
 
 Status JointInterpolationPlanner::keepGoing(const std::stop_token& stop, Clock::time_point deadline,
                                             std::chrono::milliseconds budget) const {
-  if (stop.stop_requested()) return fail(ErrorCode::Aborted, "planning cancelled");
-  if (Clock::now() > deadline)
-    return fail(ErrorCode::PlanningFailed,
-                formatText("planning time-out after %lld ms; raise the planning budget or use coarser "
-                     "steps",
-                     static_cast<long long>(budget.count())));
-  return {};
+  return motion::withinPlanningBudget(
+      stop, deadline, budget, "; raise the planning budget or use coarser steps");
 }
 
 Status JointInterpolationPlanner::checkPath(const std::vector<std::vector<double>>& path,

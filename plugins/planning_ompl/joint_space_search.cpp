@@ -98,37 +98,24 @@ class DenseMotionValidator : public ob::MotionValidator {
   std::size_t n_;
 };
 
+/// An OMPL tree planner with its step range set (0 keeps OMPL's default).
+template <class Planner>
+ob::PlannerPtr ranged(const ob::SpaceInformationPtr& si, double range) {
+  auto planner = std::make_shared<Planner>(si);
+  if (range > 0) planner->setRange(range);
+  return planner;
+}
+
 ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si,
                            double range) {
-  ob::PlannerPtr planner;
-  if (name == "rrt_connect") {
-    auto p = std::make_shared<og::RRTConnect>(si);
-    if (range > 0) p->setRange(range);
-    planner = p;
-  } else if (name == "rrt") {
-    auto p = std::make_shared<og::RRT>(si);
-    if (range > 0) p->setRange(range);
-    planner = p;
-  } else if (name == "rrt_star") {
-    auto p = std::make_shared<og::RRTstar>(si);
-    if (range > 0) p->setRange(range);
-    planner = p;
-  } else if (name == "bitrrt") {
-    auto p = std::make_shared<og::BiTRRT>(si);
-    if (range > 0) p->setRange(range);
-    planner = p;
-  } else if (name == "prm") {
-    planner = std::make_shared<og::PRM>(si);
-  } else if (name == "kpiece") {
-    auto p = std::make_shared<og::KPIECE1>(si);
-    if (range > 0) p->setRange(range);
-    planner = p;
-  } else if (name == "biest") {
-    auto p = std::make_shared<og::BiEST>(si);
-    if (range > 0) p->setRange(range);
-    planner = p;
-  }
-  return planner;
+  if (name == "rrt_connect") return ranged<og::RRTConnect>(si, range);
+  if (name == "rrt") return ranged<og::RRT>(si, range);
+  if (name == "rrt_star") return ranged<og::RRTstar>(si, range);
+  if (name == "bitrrt") return ranged<og::BiTRRT>(si, range);
+  if (name == "prm") return std::make_shared<og::PRM>(si);
+  if (name == "kpiece") return ranged<og::KPIECE1>(si, range);
+  if (name == "biest") return ranged<og::BiEST>(si, range);
+  return nullptr;
 }
 
 

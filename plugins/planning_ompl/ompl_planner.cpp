@@ -200,13 +200,9 @@ Status OmplPlanner::configure(const nlohmann::json& p, const ServiceContext& con
 
 Status OmplPlanner::keepGoing(const std::stop_token& stop, Clock::time_point deadline,
                               std::chrono::milliseconds budget) const {
-  if (stop.stop_requested()) return fail(ErrorCode::Aborted, "planning cancelled");
-  if (Clock::now() > deadline)
-    return fail(ErrorCode::PlanningFailed,
-                formatText("planning time-out after %lld ms (the planning budget); raise "
-                           "cycle.planning_budget_ms or simplify the motion",
-                           static_cast<long long>(budget.count())));
-  return {};
+  return motion::withinPlanningBudget(
+      stop, deadline, budget,
+      " (the planning budget); raise cycle.planning_budget_ms or simplify the motion");
 }
 
 std::vector<std::vector<double>> OmplPlanner::moreGoalSolutions(
