@@ -73,7 +73,6 @@ int main(int argc, char** argv) {
     }
     return best;
   };
-  (void)cameraFromWorld;
   std::printf("hypothesis  votes stage support violation | nearest gt  mssd mm  visible\n");
   for (std::size_t i = 0; i < st.traces.size(); ++i) {
     const auto& t = st.traces[i];
@@ -82,12 +81,57 @@ int main(int argc, char** argv) {
     std::printf("%10zu %6d %5d %7.3f %9.3f | %10d %8.1f %8.2f\n", i, t.votes, t.stage, t.support,
                 t.violation, g, mssd * 1000, visible);
   }
+  const double threshold = 0.2 * ppf.model().diameter;
   std::printf("accepted:\n");
   for (const auto& d : *detections) {
     double mssd = 0, visible = 0;
     const int g = nearest(d.cameraFromModel, mssd, visible);
-    std::printf("  score %.3f violation %.3f votes %d -> gt %d mssd %.1f mm visible %.2f\n",
-                d.score, d.violation, d.votes, g, mssd * 1000, visible);
+    const auto [angle, offset] = plugins::localization_common::symmetricPoseDistance(
+        d.cameraFromModel, cameraFromWorld * truth[static_cast<std::size_t>(g)].pose,
+        ppf.model().symmetries);
+    std::printf("  score %.3f violation %.3f votes %d -> gt %d mssd %.1f mm (%.1f deg, %.1f mm) "
+                "visible %.2f",
+                d.score, d.violation, d.votes, g, mssd * 1000, angle * 180 / 3.14159265,
+                offset * 1000, visible);
+    if (mssd >= threshold) {
+      const Eigen::Vector3d inModel =
+          ((cameraFromWorld * truth[static_cast<std::size_t>(g)].pose).inverse() *
+           d.cameraFromModel).translation() * 1000;
+      std::printf(" FALSE, offset in the part's frame (%.1f, %.1f, %.1f) mm", inModel.x(),
+                  inModel.y(), inModel.z());
+    }
+    std::printf("\n");
+  }
+  // Per detectable part: found or not, and how close voting and refinement came to it.
+  std::printf("detectable parts (threshold %.1f mm): gt visible found | best voted mm (within) | "
+              "best refined mm stage support\n", threshold * 1000);
+  for (std::size_t g = 0; g < truth.size(); ++g) {
+    if (truth[g].visibleFraction < 0.5) continue;
+    auto error = [&](const Pose& cameraFromModel) {
+      return cli::evaluation::mssd(frame->worldFromCamera * cameraFromModel, truth[g].pose,
+                                   dataset->model);
+    };
+    bool found = false;
+    for (const auto& d : *detections) found = found || error(d.cameraFromModel) < threshold;
+    double bestVoted = 1e9, bestRefined = 1e9;
+    int within = 0;
+    const plugins::localization_ppf::PpfLocalization::Stats::Trace* best = nullptr;
+    const plugins::localization_ppf::PpfLocalization::Stats::Trace* closest = nullptr;
+    for (const auto& t : st.traces) {
+      const double v = error(t.voted), r = error(t.cameraFromModel);
+      within += v < threshold;
+      if (v < bestVoted) bestVoted = v, closest = &t;
+      if (r < bestRefined) bestRefined = r, best = &t;
+    }
+    std::printf("  %3zu %5.2f %5s | %7.1f (%2d) | %7.1f %d %.3f", g, truth[g].visibleFraction,
+                found ? "yes" : "NO", bestVoted * 1000, within, bestRefined * 1000,
+                best ? best->stage : -1, best ? best->support : 0.0);
+    // The closest voted hypothesis through the stages: coarse ICP, fine ICP, final.
+    if (!found && closest)
+      std::printf(" | closest vote -> %.1f -> %.1f -> %.1f mm, stage %d support %.3f",
+                  error(closest->coarseFit) * 1000, error(closest->fineFit) * 1000,
+                  error(closest->cameraFromModel) * 1000, closest->stage, closest->support);
+    std::printf("\n");
   }
   return 0;
 }

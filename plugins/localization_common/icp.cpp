@@ -35,6 +35,11 @@ IcpResult refineIcp(const ModelCloud& model, const Pose& cameraFromModel,
     }
     if (centreCount == 0) break;
     centre /= centreCount;
+    // Rotation is solved for w * radius, so that all six unknowns are in metres and compare.
+    double radius2 = 0;
+    for (std::size_t i = 0; i < model.points.size(); ++i)
+      radius2 += (r * model.points[i] + tr - centre.cast<float>()).squaredNorm();
+    const double radius = std::max(1e-6, std::sqrt(radius2 / model.points.size()));
     Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
     Eigen::Matrix3d plane = Eigen::Matrix3d::Zero();  // translation constraints of the planes
@@ -54,13 +59,14 @@ IcpResult refineIcp(const ModelCloud& model, const Pose& cameraFromModel,
       const Eigen::Vector3d pd = p.cast<double>() - centre, nd = nq.cast<double>();
       const double res = (p.cast<double>() - q.cast<double>()).dot(nd);
       Eigen::Matrix<double, 6, 1> a;
-      a.head<3>() = pd.cross(nd);
+      a.head<3>() = pd.cross(nd) / radius;
       a.tail<3>() = nd;
       ata += a * a.transpose();
       atb -= a * res;
       plane += a.tail<3>() * a.tail<3>().transpose();
       Eigen::Matrix<double, 3, 6> jac;
       jac.leftCols<3>() << 0, pd.z(), -pd.y(), -pd.z(), 0, pd.x(), pd.y(), -pd.x(), 0;
+      jac.leftCols<3>() /= radius;
       jac.rightCols<3>().setIdentity();
       const Eigen::Vector3d e = p.cast<double>() - q.cast<double>();
       ata += options.pointWeight * jac.transpose() * jac;
@@ -78,10 +84,19 @@ IcpResult refineIcp(const ModelCloud& model, const Pose& cameraFromModel,
       result.weakAxis = eig.eigenvectors().col(0);
       result.weakRatio = values(2) > 0 ? std::max(0.0, values(0)) / values(2) : 0.0;
     }
-    // A little damping keeps directions the surface does not constrain (a plane's sliding) still.
-    ata.diagonal().array() += 1e-6 * (ata.trace() / 6.0 + 1e-12);
-    const Eigen::Matrix<double, 6, 1> x = ata.ldlt().solve(atb);
+    // Directions the correspondences barely constrain (a plane's sliding, a profile's extrusion)
+    // are not moved at all: solving them would amplify noise into a jump off the part.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> solver(ata);
+    const auto& values = solver.eigenvalues();
+    Eigen::Matrix<double, 6, 1> x = Eigen::Matrix<double, 6, 1>::Zero();
+    const Eigen::Matrix<double, 6, 1> projected = solver.eigenvectors().transpose() * atb;
+    for (int k = 0; k < 6; ++k)
+      if (values(k) > 1e-2 * values(5)) x += solver.eigenvectors().col(k) * projected(k) / values(k);
     if (!x.allFinite()) break;
+    // One step moves no point farther than the correspondence distance.
+    const double stepLength = std::max(x.head<3>().norm(), x.tail<3>().norm());
+    if (stepLength > maxDist) x *= maxDist / stepLength;
+    x.head<3>() /= radius;
     Pose delta = Pose::Identity();
     const Eigen::Vector3d w = x.head<3>();
     if (w.norm() > 1e-12)

@@ -1,6 +1,7 @@
 #include "plugins/localization_ppf/ppf_localization.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -22,6 +23,9 @@ namespace lc = localization_common;
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr std::size_t kMaxModelPoints = 5000;
+// Hypotheses seen through more than this after the first ICP are wrong, whatever max_violation
+// asks of the final pose: refinement rarely repairs them.
+constexpr double kScreenViolation = 0.2;
 }  // namespace
 
 params::Schema PpfLocalization::schema() {
@@ -77,7 +81,7 @@ params::Schema PpfLocalization::schema() {
           .withDoc("Share of the camera-facing model surface the scene must confirm; the pose's "
                    "score."),
       real("max_violation").withLabel("Maximum free-space violation").range(0, 1)
-          .defaults(0.1).inGroup("Verification")
+          .defaults(0.03).inGroup("Verification")
           .withDoc("Largest share of violating points among supported and violating ones."),
       real("max_bin_penetration").withLabel("Maximum bin penetration").withUnit("mm")
           .range(0, 50).defaults(3.0).inGroup("Verification")
@@ -230,6 +234,7 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
     std::vector<Detection> refined(hyps.size());
     std::vector<char> keep(hyps.size(), 0);
     std::vector<Stats::Trace> traces(hyps.size());
+    std::vector<std::array<Pose, 2>> fits(hyps.size(), {Pose::Identity(), Pose::Identity()});
     std::atomic<bool> aborted{false};
 #pragma omp parallel for num_threads(s_.threads) schedule(dynamic, 4)
     for (std::size_t h = 0; h < hyps.size(); ++h) {
@@ -241,9 +246,10 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
       Pose pose = hyps[h].cameraFromModel;
       if (s_.icpIterations > 0)
         pose = lc::refineIcp(coarseModel_, pose, scene->coarse, coarseGrid, coarseIcp).pose;
+      fits[h][0] = fits[h][1] = pose;
       const auto quick = lc::verifyPose(coarseModel_, pose, view, scene->fine, fineGrid, vopt);
       traces[h] = {pose, quick.support(), quick.violation(), hyps[h].votes, 0};
-      if (quick.support() < 0.6 * s_.minSupport || quick.violation() > 2 * s_.maxViolation)
+      if (quick.support() < 0.6 * s_.minSupport || quick.violation() > kScreenViolation)
         continue;
       if (s_.icpIterations > 0) {
         const auto fit = lc::refineIcp(fineModel_, pose, scene->fine, fineGrid, fineIcp);
@@ -251,7 +257,7 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
         // A direction the surface does not constrain (along the extrusion of a profile): the
         // part's ends decide, so slide to the best-supported offset and fit again.
         if (fit.weakRatio < 0.05) {
-          pose = lc::slideToBestSupport(fineModel_, pose, fit.weakAxis, 0.15 * diameter,
+          pose = lc::slideToBestSupport(fineModel_, pose, fit.weakAxis, 0.5 * diameter,
                                         fineModel_.spacing, view, scene->fine, fineGrid, vopt);
           lc::IcpOptions settle = fineIcp;
           settle.iterations = 3;
@@ -260,13 +266,14 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
           pose = lc::refineIcp(fineModel_, pose, scene->fine, fineGrid, settle).pose;
         }
       }
+      fits[h][1] = pose;
       auto v = lc::verifyPose(fineModel_, pose, view, scene->fine, fineGrid, vopt);
       traces[h] = {pose, v.support(), v.violation(), hyps[h].votes, 1};
       const bool passed = v.support() >= s_.minSupport && v.violation() <= s_.maxViolation;
       // A near miss (ICP stopped a few degrees off in the clutter) gets a coarser search by support
       // before it is judged; clearly wrong poses are not worth it.
       if (!passed) {
-        if (v.support() < 0.75 * s_.minSupport || v.violation() > 3 * s_.maxViolation) continue;
+        if (v.support() < 0.75 * s_.minSupport || v.violation() > 1.5 * kScreenViolation) continue;
         const Pose rescued = lc::refineBySupport(fineModel_, pose, view, scene->fine, fineGrid,
                                                  vopt, 2 * s_.fineSpacing, 2 * kDeg, 3);
         const auto r = lc::verifyPose(fineModel_, rescued, view, scene->fine, fineGrid, vopt);
@@ -299,7 +306,14 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
       if (keep[h]) candidates.push_back(refined[h]);
     st.passedFull += candidates.size();
     for (const auto& t : traces) st.passedQuick += t.stage >= 1;
-    if (stats) st.traces.insert(st.traces.end(), traces.begin(), traces.end());
+    if (stats) {
+      for (std::size_t h = 0; h < hyps.size(); ++h) {
+        traces[h].voted = hyps[h].cameraFromModel;
+        traces[h].coarseFit = fits[h][0];
+        traces[h].fineFit = fits[h][1];
+      }
+      st.traces.insert(st.traces.end(), traces.begin(), traces.end());
+    }
     std::sort(candidates.begin(), candidates.end(),
               [](const Detection& a, const Detection& b) { return a.score > b.score; });
     for (const auto& c : candidates) {

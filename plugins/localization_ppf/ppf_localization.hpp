@@ -28,7 +28,7 @@ struct PpfSettings {
   double inlierDistance = 0.002;    ///< m
   double freeSpaceDistance = 0.005; ///< m
   double minSupport = 0.35;
-  double maxViolation = 0.1;
+  double maxViolation = 0.03;
   double maxBinPenetration = 0.003; ///< m
   int maxResults = 100;
   int passes = 2;
@@ -62,6 +62,9 @@ class PpfLocalization : public Localization {
       Pose cameraFromModel;
       double support = 0, violation = 0;
       int votes = 0, stage = 0;
+      Pose voted = Pose::Identity();      ///< the hypothesis as voting gave it
+      Pose coarseFit = Pose::Identity();  ///< after ICP on the coarse cloud
+      Pose fineFit = Pose::Identity();    ///< after ICP (and sliding) on the fine cloud
     };
     std::vector<Trace> traces;
   };

@@ -162,6 +162,27 @@ TEST(Icp, ConvergesFromAFewMillimetresAndDegreesAndFindsTheExtrusionAxis) {
   EXPECT_LT(rotationAngleBetween(r.pose, truth), 0.005);
 }
 
+// Pure point-to-plane ICP on a noisy view leaves the extrusion axis without constraint: the
+// noise must not be amplified into a jump along it (it once threw poses 0.2 m off the part).
+TEST(Icp, DoesNotMoveAlongADirectionTheSurfaceLeavesFree) {
+  const ModelCloud fine = hat(0.002);
+  Pose truth = Pose::Identity();
+  truth.translation() = Eigen::Vector3d(-0.03, 0.04, 1.3);
+  truth.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  OrientedPoints scene = viewOf(fine, truth);
+  std::mt19937 rng(11);
+  std::normal_distribution<float> noise(0.0f, 0.001f);
+  for (auto& p : scene.points) p += Eigen::Vector3f(noise(rng), noise(rng), noise(rng));
+  for (auto& n : scene.normals)
+    n = (n + 100 * Eigen::Vector3f(noise(rng), noise(rng), noise(rng))).normalized();
+  PointGrid grid(scene.points, 0.008f);
+  IcpOptions o{10, 0.004, 0.002, 0.6};
+  o.pointWeight = 0;
+  const auto r = refineIcp(fine, truth, scene, grid, o);
+  EXPECT_LT((r.pose.translation() - truth.translation()).norm(), 0.002);
+  EXPECT_LT(rotationAngleBetween(r.pose, truth), 0.01);
+}
+
 TEST(Verification, SupportsTheTruePoseAndRejectsAShiftedOne) {
   const ModelCloud m = hat(0.003);
   Pose truth = Pose::Identity();

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include "plugins/localization_common/icp.hpp"
 #include "plugins/localization_common/model_cloud.hpp"
+#include "plugins/localization_common/scene_cloud.hpp"
 #include "plugins/localization_ppf/ppf_localization.hpp"
 #include "plugins/localization_ppf/test/demo_scene.hpp"
 
@@ -84,6 +86,39 @@ TEST(PpfLocalization, FindsPartsOfANoisyPileWithoutFalsePoses) {
     correct += matched;
   }
   EXPECT_GE(correct, 3);
+}
+
+// The fine ICP of PPFLocalization's refinement, started 2 mm / 2 deg from each visible part of a
+// noisy pile, stays on that part: in clutter it once jumped whole part lengths off.
+TEST(PpfRefinement, FineIcpFromNearEachPartOfANoisyPileStaysOnIt) {
+  namespace lc = localization_common;
+  const Frame frame = render(40, 17, 2e-4);
+  ASSERT_TRUE(frame.groundTruth);
+  auto surface = lc::loadModelSurface(test::kDemo / demoCell().part.mesh, demoCell().part.meshScale);
+  ASSERT_TRUE(surface.has_value());
+  const auto model = lc::sampleModel(*surface, 0.003, demoCell().part.symmetry).value();
+  lc::SceneOptions so;
+  so.normalRadius = 0.005;
+  const auto scene = lc::prepareScene(frame, so, {}).value();
+  const lc::PointGrid grid(scene.fine.points, 0.008f);
+  lc::IcpOptions icp{10, 0.004, 0.002, 0.6};
+  const Pose cameraFromWorld = frame.worldFromCamera.inverse();
+  int tried = 0;
+  for (const auto& part : frame.groundTruth->objects) {
+    if (part.visibleFraction < 0.5) continue;
+    const Pose truth = cameraFromWorld * part.pose;
+    Pose start = truth;
+    start.translation() += Eigen::Vector3d(0.0015, -0.001, 0.001);
+    start.linear() = start.linear() * Eigen::AngleAxisd(0.035, Eigen::Vector3d(1, 1, 0).normalized());
+    for (const double weight : {0.3, 0.0}) {
+      icp.pointWeight = weight;
+      const Pose fit = lc::refineIcp(model, start, scene.fine, grid, icp).pose;
+      EXPECT_LT((fit.translation() - truth.translation()).norm(), 0.01)
+          << "part at " << truth.translation().transpose() << ", point weight " << weight;
+    }
+    ++tried;
+  }
+  EXPECT_GE(tried, 10);
 }
 
 TEST(PpfLocalization, SchemaRejectsBadParameters) {
