@@ -53,11 +53,13 @@ int main(int argc, char** argv) {
     std::cerr << detections.error().describe() << "\n";
     return 1;
   }
-  std::printf("points: roi %zu fine %zu coarse %zu | hypotheses %zu quick %zu full %zu accepted %zu\n",
+  std::printf("points: roi %zu fine %zu coarse %zu | hypotheses %zu screened %zu distinct %zu "
+              "full %zu accepted %zu\n",
               st.roiPoints, st.finePoints, st.coarsePoints, st.hypotheses, st.passedQuick,
-              st.passedFull, st.accepted);
-  std::printf("seconds: prepare %.3f voting %.3f refine %.3f accept %.3f\n", st.prepareSeconds,
-              st.votingSeconds, st.refineSeconds, st.acceptSeconds);
+              st.passedDistinct, st.passedFull, st.accepted);
+  std::printf("seconds: prepare %.3f voting %.3f screen %.3f refine %.3f polish %.3f accept %.3f\n",
+              st.prepareSeconds, st.votingSeconds, st.screenSeconds, st.refineSeconds,
+              st.polishSeconds, st.acceptSeconds);
   const auto& truth = frame->groundTruth->objects;
   int detectable = 0;
   for (const auto& t : truth) detectable += t.visibleFraction >= 0.5;
@@ -73,13 +75,13 @@ int main(int argc, char** argv) {
     }
     return best;
   };
-  std::printf("hypothesis  votes stage support violation | nearest gt  mssd mm  visible\n");
+  std::printf("hypothesis  votes stage screened support violation | nearest gt  mssd mm  visible\n");
   for (std::size_t i = 0; i < st.traces.size(); ++i) {
     const auto& t = st.traces[i];
     double mssd = 0, visible = 0;
     const int g = nearest(t.cameraFromModel, mssd, visible);
-    std::printf("%10zu %6d %5d %7.3f %9.3f | %10d %8.1f %8.2f\n", i, t.votes, t.stage, t.support,
-                t.violation, g, mssd * 1000, visible);
+    std::printf("%10zu %6d %5d %8.3f %7.3f %9.3f | %10d %8.1f %8.2f\n", i, t.votes, t.stage,
+                t.screenSupport, t.support, t.violation, g, mssd * 1000, visible);
   }
   const double threshold = 0.2 * ppf.model().diameter;
   std::printf("accepted:\n");

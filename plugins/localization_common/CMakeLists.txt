@@ -11,7 +11,8 @@ add_library(pdk_localization_common STATIC
   verification.cpp
   plausibility.cpp
 )
-target_link_libraries(pdk_localization_common PUBLIC pdk_engine pdk_io)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(pdk_localization_common PUBLIC pdk_engine pdk_io PRIVATE OpenMP::OpenMP_CXX)
 target_compile_options(pdk_localization_common PRIVATE -Wall -Wextra)
 set_target_properties(pdk_localization_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

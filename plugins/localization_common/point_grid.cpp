@@ -39,6 +39,7 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3f>& points, float cellSize)
   }
   std::sort(keyed.begin(), keyed.end());
   order_.resize(keyed.size());
+  sorted_.resize(keyed.size());
   std::size_t cells = 0;
   for (std::size_t i = 0; i < keyed.size(); ++i)
     cells += i == 0 || keyed[i].first != keyed[i - 1].first;
@@ -51,6 +52,7 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3f>& points, float cellSize)
     std::uint32_t j = i;
     while (j < keyed.size() && keyed[j].first == keyed[i].first) {
       order_[j] = keyed[j].second;
+      sorted_[j] = points[keyed[j].second];
       ++j;
     }
     const std::uint64_t k = keyed[i].first;

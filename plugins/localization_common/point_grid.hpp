@@ -42,22 +42,20 @@ class PointGrid {
   void visitNear(const Eigen::Vector3f& centre, float reach, Visit&& visit) const {
     const auto lo = cellOf(centre - Eigen::Vector3f::Constant(reach));
     const auto hi = cellOf(centre + Eigen::Vector3f::Constant(reach));
-    const auto& pts = *points_;
     for (int x = lo.x(); x <= hi.x(); ++x)
       for (int y = lo.y(); y <= hi.y(); ++y)
         for (int z = lo.z(); z <= hi.z(); ++z) {
           const Slot* cell = find(key(x, y, z));
           if (cell == nullptr) continue;
-          for (std::uint32_t k = cell->begin; k < cell->end; ++k) {
-            const std::uint32_t i = order_[k];
-            visit(i, (pts[i] - centre).squaredNorm());
-          }
+          for (std::uint32_t k = cell->begin; k < cell->end; ++k)
+            visit(order_[k], (sorted_[k] - centre).squaredNorm());
         }
   }
 
   std::vector<Slot> slots_;
   int shift_ = 64;
   std::vector<std::uint32_t> order_;
+  std::vector<Eigen::Vector3f> sorted_;  // the points in order_: a cell's points lie together
 };
 
 }  // namespace pdk::plugins::localization_common

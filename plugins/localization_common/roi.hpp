@@ -10,13 +10,18 @@
 
 namespace pdk::plugins::localization_common {
 
-/// An oriented box: points p with min <= boxFromCamera * p <= max are inside.
+/// An oriented box: points p with min <= rotation * p + translation <= max are inside (the
+/// transform is box from camera, in float: the test runs for every point of a frame).
 struct Roi {
-  Pose boxFromCamera = Pose::Identity();
+  Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();
+  Eigen::Vector3f translation = Eigen::Vector3f::Zero();
   Eigen::Vector3f min = Eigen::Vector3f::Constant(-1e9f);
   Eigen::Vector3f max = Eigen::Vector3f::Constant(1e9f);
 
-  bool contains(const Eigen::Vector3f& cameraPoint) const;
+  bool contains(const Eigen::Vector3f& cameraPoint) const {
+    const Eigen::Vector3f q = rotation * cameraPoint + translation;
+    return (q.array() >= min.array()).all() && (q.array() <= max.array()).all();
+  }
 };
 
 /// The bin's inner volume seen from the camera, shrunk by `wallMargin` m from the walls and

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
@@ -26,6 +27,26 @@ Eigen::Vector3f unitOrNan(const Eigen::Vector3f& n) {
   return n / len;
 }
 
+/// Sorts (key, index) pairs by key, stable: an LSD radix sort over the bits the keys use, several
+/// times faster than std::sort for the half a million points of a frame.
+void sortByKey(std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed) {
+  if (keyed.size() < 2) return;
+  std::uint64_t used = 0;
+  for (const auto& k : keyed) used |= k.first ^ keyed.front().first;
+  constexpr int kDigit = 11;
+  constexpr std::size_t kBuckets = std::size_t{1} << kDigit;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> buffer(keyed.size());
+  std::vector<std::size_t> count(kBuckets);
+  for (int shift = 0; shift < 64 && (used >> shift) != 0; shift += kDigit) {
+    std::fill(count.begin(), count.end(), 0);
+    for (const auto& k : keyed) ++count[(k.first >> shift) & (kBuckets - 1)];
+    std::size_t total = 0;
+    for (auto& c : count) total += std::exchange(c, total);
+    for (const auto& k : keyed) buffer[count[(k.first >> shift) & (kBuckets - 1)]++] = k;
+    keyed.swap(buffer);
+  }
+}
+
 }  // namespace
 
 OrientedPoints voxelDownsample(const std::vector<Eigen::Vector3f>& points,
@@ -34,7 +55,7 @@ OrientedPoints voxelDownsample(const std::vector<Eigen::Vector3f>& points,
   const float inv = static_cast<float>(1.0 / spacing);
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
   for (std::uint32_t i = 0; i < points.size(); ++i) keyed[i] = {voxelKey(points[i], inv), i};
-  std::sort(keyed.begin(), keyed.end());
+  sortByKey(keyed);
   OrientedPoints out;
   for (std::size_t i = 0; i < keyed.size();) {
     Eigen::Vector3f sum = Eigen::Vector3f::Zero(), nsum = Eigen::Vector3f::Zero();
@@ -54,25 +75,33 @@ OrientedPoints voxelDownsample(const std::vector<Eigen::Vector3f>& points,
 }
 
 std::vector<Eigen::Vector3f> estimateNormals(const std::vector<Eigen::Vector3f>& points,
-                                             double radius, const Eigen::Vector3f& viewpoint) {
+                                             double radius, const Eigen::Vector3f& viewpoint,
+                                             int threads) {
   PointGrid grid(points, static_cast<float>(radius));
   std::vector<Eigen::Vector3f> normals(points.size(), Eigen::Vector3f::Constant(NAN));
-  std::vector<std::uint32_t> near;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    grid.radius(points[i], static_cast<float>(radius), near);
-    if (near.size() < 3) continue;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (auto k : near) mean += points[k].cast<double>();
-    mean /= static_cast<double>(near.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (auto k : near) {
-      const Eigen::Vector3d d = points[k].cast<double>() - mean;
-      cov += d * d.transpose();
+#pragma omp parallel num_threads(std::max(1, threads))
+  {
+    std::vector<std::uint32_t> near;
+#pragma omp for schedule(static, 512)
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      grid.radius(points[i], static_cast<float>(radius), near);
+      if (near.size() < 3) continue;
+      // Moments about the query point (small offsets keep the sums exact enough in double).
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+      for (auto k : near) {
+        const Eigen::Vector3d d = (points[k] - points[i]).cast<double>();
+        sum += d;
+        outer += d * d.transpose();
+      }
+      const double count = static_cast<double>(near.size());
+      const Eigen::Matrix3d cov = outer - sum * sum.transpose() / count;
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+      eig.computeDirect(cov);
+      Eigen::Vector3f n = eig.eigenvectors().col(0).cast<float>();
+      if (n.dot(viewpoint - points[i]) < 0) n = -n;
+      normals[i] = n.normalized();
     }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-    Eigen::Vector3f n = eig.eigenvectors().col(0).cast<float>();
-    if (n.dot(viewpoint - points[i]) < 0) n = -n;
-    normals[i] = n.normalized();
   }
   return normals;
 }
@@ -118,7 +147,8 @@ Result<Scene> prepareScene(const Frame& frame, const SceneOptions& options, std:
                   [](const Eigen::Vector3f& n) { return !n.allFinite(); });
   if (anyMissing) {
     const auto estimated =
-        estimateNormals(scene.fine.points, options.normalRadius, Eigen::Vector3f::Zero());
+        estimateNormals(scene.fine.points, options.normalRadius, Eigen::Vector3f::Zero(),
+                        options.threads);
     if (scene.fine.normals.size() != scene.fine.points.size()) {
       scene.fine.normals = estimated;
     } else {

@@ -29,6 +29,7 @@ struct SceneOptions {
   double coarseSpacing = 0.007;  ///< m: voxel edge of the coarse cloud (voting)
   double normalRadius = 0.004;   ///< m: neighbourhood for estimated normals
   std::optional<Roi> roi;        ///< crop; none = every valid point
+  int threads = 1;               ///< for the normals
 };
 
 /// The prepared scene.
@@ -47,9 +48,11 @@ Result<Scene> prepareScene(const Frame& frame, const SceneOptions& options, std:
 OrientedPoints voxelDownsample(const std::vector<Eigen::Vector3f>& points,
                                const std::vector<Eigen::Vector3f>& normals, double spacing);
 
-/// Unit normals by PCA over neighbours within `radius`, turned towards `viewpoint`.
+/// Unit normals by PCA over neighbours within `radius`, turned towards `viewpoint`, on `threads`
+/// threads.
 std::vector<Eigen::Vector3f> estimateNormals(const std::vector<Eigen::Vector3f>& points,
-                                             double radius, const Eigen::Vector3f& viewpoint);
+                                             double radius, const Eigen::Vector3f& viewpoint,
+                                             int threads = 1);
 
 /// Measured depth per pixel, from the frame's organized cloud or depth image.
 class DepthView {

@@ -5,6 +5,12 @@
 
 namespace pdk::plugins::localization_common {
 
+namespace {
+/// Rounds a pixel coordinate to the nearest integer (inputs far below zero are off the image
+/// whatever they round to); std::lround is a library call in the hot loop.
+int nearestPixel(float x) { return static_cast<int>(x + 4096.5f) - 4096; }
+}  // namespace
+
 ClaimMask::ClaimMask(const CameraIntrinsics& k, int cellPixels)
     : cell_(std::max(1, cellPixels)),
       w_(static_cast<int>(k.width) / cell_ + 1),
@@ -35,11 +41,13 @@ Verification verifyPose(const ModelCloud& model, const Pose& cameraFromModel,
     const Eigen::Vector3f n = r * model.normals[i];
     if (p.z() <= 0) continue;
     // Facing the camera, with some margin: grazing points are rarely measured.
-    if (n.dot(p) >= -0.17f * p.norm()) continue;
+    const float facing = n.dot(p);
+    if (facing >= 0 || facing * facing <= 0.0289f * p.squaredNorm()) continue;
     if (view) {
       const auto& k = view->intrinsics();
-      const int u = static_cast<int>(std::lround(k.fx * p.x() / p.z() + k.cx));
-      const int w = static_cast<int>(std::lround(k.fy * p.y() / p.z() + k.cy));
+      const float iz = 1.0f / p.z();
+      const int u = nearestPixel(k.fx * p.x() * iz + k.cx);
+      const int w = nearestPixel(k.fy * p.y() * iz + k.cy);
       if (u < 0 || w < 0 || u >= static_cast<int>(k.width) || w >= static_cast<int>(k.height))
         continue;
       ++v.facing;

@@ -1,7 +1,8 @@
 # PPFLocalization: point pair feature voting (Drost et al. 2010), pose clustering, ICP and
 # verification, on the shared localization library.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-add_library(pdk_localization_ppf_core STATIC ppf_model.cpp ppf_voting.cpp ppf_localization.cpp)
+add_library(pdk_localization_ppf_core STATIC ppf_model.cpp ppf_voting.cpp ppf_refinement.cpp
+            ppf_localization.cpp)
 target_link_libraries(pdk_localization_ppf_core PUBLIC pdk_localization_common
                       PRIVATE OpenMP::OpenMP_CXX)
 target_compile_options(pdk_localization_ppf_core PRIVATE -Wall -Wextra)

@@ -1,7 +1,6 @@
 #include "plugins/localization_ppf/ppf_localization.hpp"
 
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -14,6 +13,7 @@
 #include "plugins/localization_common/point_grid.hpp"
 #include "plugins/localization_common/scene_cloud.hpp"
 #include "plugins/localization_common/verification.hpp"
+#include "plugins/localization_ppf/ppf_refinement.hpp"
 #include "plugins/localization_ppf/ppf_voting.hpp"
 
 namespace pdk::plugins::localization_ppf {
@@ -23,9 +23,9 @@ namespace lc = localization_common;
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr std::size_t kMaxModelPoints = 5000;
-// Hypotheses seen through more than this after the first ICP are wrong, whatever max_violation
-// asks of the final pose: refinement rarely repairs them.
-constexpr double kScreenViolation = 0.2;
+// Screened hypotheses this close (fraction of the diameter, and angle) are one.
+constexpr double kRepeatDistance = 0.05;
+constexpr double kRepeatAngle = 10 * kDeg;
 }  // namespace
 
 params::Schema PpfLocalization::schema() {
@@ -63,9 +63,11 @@ params::Schema PpfLocalization::schema() {
           .defaults(0.5).inGroup("Verification").isAdvanced()
           .withDoc("min_support for poses found by the passes after the first (the larger of "
                    "the two applies): they are voted from what is left of the scene."),
-      integer("icp_iterations").withLabel("ICP iterations").range(0, 100).defaults(20)
+      integer("icp_iterations").withLabel("ICP iterations").range(0, 100).defaults(15)
           .inGroup("Refinement")
-          .withDoc("Point-to-plane ICP iterations per hypothesis (half coarse, half fine)."),
+          .withDoc("Point-to-plane ICP iterations per hypothesis: two thirds on the coarse cloud "
+                   "for every hypothesis, the rest on the fine cloud for those that pass the "
+                   "screen."),
       real("fine_spacing").withLabel("Fine scene spacing").withUnit("mm").range(0.5, 10)
           .defaults(2.0).inGroup("Refinement")
           .withDoc("Voxel edge of the scene cloud that ICP fits to."),
@@ -147,8 +149,11 @@ Status PpfLocalization::configure(const nlohmann::json& params, const ServiceCon
     auto fine = lc::sampleModel(*surface, std::max(1.5 * s_.fineSpacing, 0.02 * diameter),
                                 part.symmetry);
     if (!fine) return std::unexpected(fine.error());
+    auto fit = lc::sampleModel(*surface, 2 * fine->spacing, part.symmetry);
+    if (!fit) return std::unexpected(fit.error());
     coarseModel_ = std::move(*coarse);
     fineModel_ = std::move(*fine);
+    fitModel_ = std::move(*fit);
     PpfQuantisation q;
     q.distanceStep = static_cast<float>(s_.samplingDistance * diameter);
     q.angleStep = static_cast<float>(s_.angleStep * kDeg);
@@ -187,6 +192,7 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
   so.fineSpacing = s_.fineSpacing;
   so.coarseSpacing = s_.samplingDistance * diameter;
   so.normalRadius = 2.5 * s_.fineSpacing;
+  so.threads = s_.threads;
   if (s_.useBinRoi && hasBin_)
     so.roi = lc::binRoi(bin_, frame.worldFromCamera, s_.roiMargin, s_.roiMargin, diameter);
   auto scene = lc::prepareScene(frame, so, stop);
@@ -207,123 +213,152 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
   vo.maxClusters = s_.maxHypotheses;
   vo.threads = s_.threads;
 
-  // Refinement and verification of each hypothesis, in parallel.
+  // Refinement and verification of the hypotheses.
   const lc::PointGrid fineGrid(scene->fine.points, static_cast<float>(4 * s_.fineSpacing));
-  const lc::PointGrid coarseGrid(scene->coarse.points, static_cast<float>(so.coarseSpacing));
+  const lc::PointGrid coarseGrid(scene->coarse.points, static_cast<float>(2 * so.coarseSpacing));
   const auto view = lc::DepthView::fromFrame(frame);
-  lc::VerifyOptions vopt;
-  vopt.inlierDistance = s_.inlierDistance;
-  vopt.freeSpaceDistance = s_.freeSpaceDistance;
-  lc::IcpOptions coarseIcp;
-  coarseIcp.iterations = std::max(1, s_.icpIterations / 2);
-  coarseIcp.maxDistance = so.coarseSpacing;
-  coarseIcp.minDistance = 0.5 * so.coarseSpacing;
-  lc::IcpOptions fineIcp;
-  fineIcp.iterations = std::max(1, s_.icpIterations - coarseIcp.iterations);
-  fineIcp.maxDistance = 2 * s_.fineSpacing;
-  fineIcp.minDistance = std::max(s_.inlierDistance, 0.75 * s_.fineSpacing);
+  RefinementInputs in;
+  in.coarseModel = &coarseModel_;
+  in.fineModel = &fineModel_;
+  in.fitModel = &fitModel_;
+  in.scene = &*scene;
+  in.coarseGrid = &coarseGrid;
+  in.fineGrid = &fineGrid;
+  in.view = &view;
+  in.verify.inlierDistance = s_.inlierDistance;
+  in.verify.freeSpaceDistance = s_.freeSpaceDistance;
+  in.icp = s_.icpIterations > 0;
+  in.coarseIcp.iterations = std::max(1, static_cast<int>(std::lround(s_.icpIterations * 2.0 / 3)));
+  in.coarseIcp.maxDistance = so.coarseSpacing;
+  in.coarseIcp.minDistance = 0.5 * so.coarseSpacing;
+  in.fineIcp.iterations = std::max(1, s_.icpIterations - in.coarseIcp.iterations);
+  in.fineIcp.maxDistance = 2 * s_.fineSpacing;
+  in.fineIcp.minDistance = std::max(s_.inlierDistance, 0.75 * s_.fineSpacing);
+  in.fineSpacing = s_.fineSpacing;
+  in.minSupport = s_.minSupport;
+  in.maxViolation = s_.maxViolation;
+  in.maxBinPenetration = s_.maxBinPenetration;
+  in.bin = hasBin_ ? &bin_ : nullptr;
+  in.worldFromCamera = frame.worldFromCamera;
+  const auto& vopt = in.verify;
   lc::ClaimMask claims = view ? lc::ClaimMask(view->intrinsics()) : lc::ClaimMask();
-  // One pass: vote on `voteCloud`, refine and verify every hypothesis in parallel, then accept
-  // greedily (best support first) into `out`; a scene patch confirms one part only.
+  // Runs `work(i)` for i in [0, n) on the configured threads; false when stopped.
+  auto parallelFor = [&](std::size_t n, auto&& work) {
+    std::atomic<bool> aborted{false};
+#pragma omp parallel for num_threads(s_.threads) schedule(dynamic, 4)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (aborted.load(std::memory_order_relaxed)) continue;
+      if (stop.stop_requested()) {
+        aborted = true;
+        continue;
+      }
+      work(i);
+    }
+    return !aborted && !stop.stop_requested();
+  };
+  // One pass: vote on `voteCloud`, screen every hypothesis, fully refine the distinct survivors,
+  // then accept greedily (best support first) into `out`; a scene patch confirms one part only.
   auto runPass = [&](const lc::OrientedPoints& voteCloud, double minSupport) -> Status {
     auto hypotheses = voteAndCluster(*ppf_, coarseModel_, voteCloud, vo, stop);
     if (!hypotheses) return std::unexpected(hypotheses.error());
     st.hypotheses += hypotheses->size();
     st.votingSeconds += lap();
     const auto& hyps = *hypotheses;
-    std::vector<Detection> refined(hyps.size());
-    std::vector<char> keep(hyps.size(), 0);
-    std::vector<Stats::Trace> traces(hyps.size());
-    std::vector<std::array<Pose, 2>> fits(hyps.size(), {Pose::Identity(), Pose::Identity()});
-    std::atomic<bool> aborted{false};
-#pragma omp parallel for num_threads(s_.threads) schedule(dynamic, 4)
-    for (std::size_t h = 0; h < hyps.size(); ++h) {
-      if (aborted.load(std::memory_order_relaxed)) continue;
-      if (stop.stop_requested()) {
-        aborted = true;
-        continue;
-      }
-      Pose pose = hyps[h].cameraFromModel;
-      if (s_.icpIterations > 0)
-        pose = lc::refineIcp(coarseModel_, pose, scene->coarse, coarseGrid, coarseIcp).pose;
-      fits[h][0] = fits[h][1] = pose;
-      const auto quick = lc::verifyPose(coarseModel_, pose, view, scene->fine, fineGrid, vopt);
-      traces[h] = {pose, quick.support(), quick.violation(), hyps[h].votes, 0};
-      if (quick.support() < 0.6 * s_.minSupport || quick.violation() > kScreenViolation)
-        continue;
-      if (s_.icpIterations > 0) {
-        const auto fit = lc::refineIcp(fineModel_, pose, scene->fine, fineGrid, fineIcp);
-        pose = fit.pose;
-        // A direction the surface does not constrain (along the extrusion of a profile): the
-        // part's ends decide, so slide to the best-supported offset and fit again.
-        if (fit.weakRatio < 0.05) {
-          pose = lc::slideToBestSupport(fineModel_, pose, fit.weakAxis, 0.5 * diameter,
-                                        fineModel_.spacing, view, scene->fine, fineGrid, vopt);
-          lc::IcpOptions settle = fineIcp;
-          settle.iterations = 3;
-          settle.maxDistance = settle.minDistance;
-          settle.pointWeight = 0;  // keep the slid position along the free axis
-          pose = lc::refineIcp(fineModel_, pose, scene->fine, fineGrid, settle).pose;
+    std::vector<Screened> screened(hyps.size());
+    if (!parallelFor(hyps.size(),
+                     [&](std::size_t h) { screened[h] = screenHypothesis(in, hyps[h].cameraFromModel); }))
+      return fail(ErrorCode::Aborted, "localization stopped");
+    st.screenSeconds += lap();
+    // Hypotheses of one part mostly meet after the coarse ICP: the best screened of them is
+    // refined, the others would only repeat its work.
+    std::vector<std::size_t> order;
+    for (std::size_t h = 0; h < hyps.size(); ++h)
+      if (screened[h].passed) order.push_back(h);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return screened[a].check.support() > screened[b].check.support();
+    });
+    std::vector<std::size_t> distinct;
+    for (const auto h : order) {
+      bool repeat = false;
+      for (const auto k : distinct) {
+        const auto [angle, dist] = lc::symmetricPoseDistance(
+            screened[k].pose, screened[h].pose, fineModel_.symmetries);
+        if (dist < kRepeatDistance * diameter && angle < kRepeatAngle) {
+          repeat = true;
+          break;
         }
       }
-      fits[h][1] = pose;
-      auto v = lc::verifyPose(fineModel_, pose, view, scene->fine, fineGrid, vopt);
-      traces[h] = {pose, v.support(), v.violation(), hyps[h].votes, 1};
-      const bool passed = v.support() >= s_.minSupport && v.violation() <= s_.maxViolation;
-      // A near miss (ICP stopped a few degrees off in the clutter) gets a coarser search by support
-      // before it is judged; clearly wrong poses are not worth it.
-      if (!passed) {
-        if (v.support() < 0.75 * s_.minSupport || v.violation() > 1.5 * kScreenViolation) continue;
-        const Pose rescued = lc::refineBySupport(fineModel_, pose, view, scene->fine, fineGrid,
-                                                 vopt, 2 * s_.fineSpacing, 2 * kDeg, 3);
-        const auto r = lc::verifyPose(fineModel_, rescued, view, scene->fine, fineGrid, vopt);
-        if (r.support() < s_.minSupport || r.violation() > s_.maxViolation) continue;
-        pose = rescued;
-        v = r;
-        traces[h] = {pose, v.support(), v.violation(), hyps[h].votes, 1};
-      }
-      // Physically impossible: through the bin's floor or walls.
-      if (hasBin_ &&
-          lc::binPenetration(fineModel_, frame.worldFromCamera * pose, bin_) > s_.maxBinPenetration)
-        continue;
-      // Polish by the outline what ICP leaves free (a flat part's yaw and position), then score.
-      pose = lc::refineBySupport(fineModel_, pose, view, scene->fine, fineGrid, vopt,
-                                 0.5 * s_.fineSpacing, 0.5 * kDeg, 2);
-      const auto polished = lc::verifyPose(fineModel_, pose, view, scene->fine, fineGrid, vopt);
-      if (polished.support() >= v.support()) {
-        traces[h] = {pose, polished.support(), polished.violation(), hyps[h].votes, 1};
-      } else {
-        pose = traces[h].cameraFromModel;
-      }
-      traces[h].stage = 2;
-      refined[h] = {pose, traces[h].support, traces[h].violation, hyps[h].votes};
-      keep[h] = 1;
+      if (!repeat) distinct.push_back(h);
     }
-    if (aborted || stop.stop_requested()) return fail(ErrorCode::Aborted, "localization stopped");
+    std::vector<Refined> refined(distinct.size());
+    if (!parallelFor(distinct.size(), [&](std::size_t i) {
+          refined[i] = refineHypothesis(in, screened[distinct[i]].pose);
+        }))
+      return fail(ErrorCode::Aborted, "localization stopped");
     st.refineSeconds += lap();
-    std::vector<Detection> candidates;
-    for (std::size_t h = 0; h < hyps.size(); ++h)
-      if (keep[h]) candidates.push_back(refined[h]);
-    st.passedFull += candidates.size();
-    for (const auto& t : traces) st.passedQuick += t.stage >= 1;
-    if (stats) {
-      for (std::size_t h = 0; h < hyps.size(); ++h) {
-        traces[h].voted = hyps[h].cameraFromModel;
-        traces[h].coarseFit = fits[h][0];
-        traces[h].fineFit = fits[h][1];
-      }
-      st.traces.insert(st.traces.end(), traces.begin(), traces.end());
+    // Poses of one part (0.2 diameter and 30 degrees apart at most) leave the best one; only it
+    // is polished and offered for acceptance.
+    auto sameAs = [&](const Pose& a, const Pose& b) {
+      const auto [angle, dist] = lc::symmetricPoseDistance(a, b, fineModel_.symmetries);
+      return dist < 0.2 * diameter && angle < 30 * kDeg;
+    };
+    std::vector<std::size_t> best;
+    for (std::size_t i = 0; i < distinct.size(); ++i)
+      if (refined[i].accepted) best.push_back(i);
+    std::stable_sort(best.begin(), best.end(), [&](std::size_t a, std::size_t b) {
+      return refined[a].check.support() > refined[b].check.support();
+    });
+    std::vector<std::size_t> unique;
+    for (const auto i : best) {
+      bool repeat = std::any_of(out.begin(), out.end(), [&](const Detection& d) {
+        return sameAs(d.cameraFromModel, refined[i].pose);
+      });
+      for (std::size_t k = 0; k < unique.size() && !repeat; ++k)
+        repeat = sameAs(refined[unique[k]].pose, refined[i].pose);
+      if (!repeat) unique.push_back(i);
     }
+    if (!parallelFor(unique.size(), [&](std::size_t k) {
+          refined[unique[k]] = polishHypothesis(in, refined[unique[k]]);
+        }))
+      return fail(ErrorCode::Aborted, "localization stopped");
+    st.polishSeconds += lap();
+    std::vector<Detection> candidates;
+    for (const auto i : unique) {
+      const auto& r = refined[i];
+      candidates.push_back({r.pose, r.check.support(), r.check.violation(), hyps[distinct[i]].votes});
+    }
+    st.passedQuick += order.size();
+    st.passedDistinct += distinct.size();
+    if (stats) {
+      std::vector<int> refinedIndex(hyps.size(), -1);
+      for (std::size_t i = 0; i < distinct.size(); ++i)
+        refinedIndex[distinct[i]] = static_cast<int>(i);
+      for (std::size_t h = 0; h < hyps.size(); ++h) {
+        Stats::Trace t;
+        t.voted = hyps[h].cameraFromModel;
+        t.coarseFit = t.fineFit = t.cameraFromModel = screened[h].pose;
+        t.support = t.screenSupport = screened[h].check.support();
+        t.violation = screened[h].check.violation();
+        t.votes = hyps[h].votes;
+        if (const int i = refinedIndex[h]; i >= 0) {
+          const auto& r = refined[static_cast<std::size_t>(i)];
+          t.fineFit = r.fineFit;
+          t.cameraFromModel = r.pose;
+          t.support = r.check.support();
+          t.violation = r.check.violation();
+          t.stage = r.accepted ? 2 : 1;
+        }
+        st.traces.push_back(t);
+      }
+    }
+    st.passedFull += candidates.size();
     std::sort(candidates.begin(), candidates.end(),
               [](const Detection& a, const Detection& b) { return a.score > b.score; });
     for (const auto& c : candidates) {
-      bool duplicate = false;
-      for (const auto& a : out) {
-        const auto [angle, dist] =
-            lc::symmetricPoseDistance(a.cameraFromModel, c.cameraFromModel, fineModel_.symmetries);
-        if (dist < 0.2 * diameter && angle < 30 * kDeg) duplicate = true;
-      }
-      if (duplicate) continue;
+      // The polish may have moved a pose onto one accepted before it.
+      if (std::any_of(out.begin(), out.end(),
+                      [&](const Detection& d) { return sameAs(d.cameraFromModel, c.cameraFromModel); }))
+        continue;
       const auto v =
           lc::verifyPose(fineModel_, c.cameraFromModel, view, scene->fine, fineGrid, vopt,
                          view ? &claims : nullptr, false);

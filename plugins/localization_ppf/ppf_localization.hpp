@@ -20,10 +20,10 @@ struct PpfSettings {
   double referenceFraction = 0.2;   ///< share of coarse scene points used as references
   double angleStep = 12;            ///< deg
   int peaksPerReference = 2;
-  int maxHypotheses = 150;
+  int maxHypotheses = 200;
   double clusterDistance = 0.1;     ///< fraction of the diameter
   double clusterAngle = 30;         ///< deg
-  int icpIterations = 20;
+  int icpIterations = 15;
   double fineSpacing = 0.002;       ///< m
   double inlierDistance = 0.002;    ///< m
   double freeSpaceDistance = 0.005; ///< m
@@ -54,10 +54,14 @@ class PpfLocalization : public Localization {
   /// What each stage of detect() kept, for tuning and diagnostics.
   struct Stats {
     std::size_t roiPoints = 0, finePoints = 0, coarsePoints = 0;
-    std::size_t hypotheses = 0, passedQuick = 0, passedFull = 0, accepted = 0;
-    double prepareSeconds = 0, votingSeconds = 0, refineSeconds = 0, acceptSeconds = 0;
+    /// Hypotheses voted, passing the screen, distinct among those, passing the full refinement,
+    /// and accepted.
+    std::size_t hypotheses = 0, passedQuick = 0, passedDistinct = 0, passedFull = 0, accepted = 0;
+    double prepareSeconds = 0, votingSeconds = 0, screenSeconds = 0, refineSeconds = 0,
+           polishSeconds = 0, acceptSeconds = 0;
     /// Every hypothesis after refinement: pose, support, violation, and the stage it reached
-    /// (0 dropped by the quick check, 1 dropped by the full check, 2 passed both).
+    /// (0 dropped by the screen or a repeat of a better one, 1 dropped by the full refinement,
+    /// 2 passed both).
     struct Trace {
       Pose cameraFromModel;
       double support = 0, violation = 0;
@@ -65,6 +69,7 @@ class PpfLocalization : public Localization {
       Pose voted = Pose::Identity();      ///< the hypothesis as voting gave it
       Pose coarseFit = Pose::Identity();  ///< after ICP on the coarse cloud
       Pose fineFit = Pose::Identity();    ///< after ICP (and sliding) on the fine cloud
+      double screenSupport = 0;           ///< support after the coarse ICP
     };
     std::vector<Trace> traces;
   };
@@ -76,7 +81,8 @@ class PpfLocalization : public Localization {
  private:
   PpfSettings s_;
   localization_common::ModelCloud coarseModel_;  // voting and ICP
-  localization_common::ModelCloud fineModel_;    // final ICP and verification
+  localization_common::ModelCloud fitModel_;     // fine ICP and the searches by support
+  localization_common::ModelCloud fineModel_;    // verification and the polish
   std::shared_ptr<const PpfModel> ppf_;
   cell::Bin bin_;
   bool hasBin_ = false;

@@ -30,23 +30,23 @@ float PairFrame::alpha(const Eigen::Vector3f& other) const {
   return std::atan2(-q.z(), q.y());
 }
 
-namespace {
-float angleBetween(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b));
+int PpfModel::angleBin(float cosine) const {
+  const float c = std::clamp(cosine, -1.0f, 1.0f);
+  const auto cell = static_cast<std::size_t>((c + 1.0f) * 0.5f * (kCosineCells - 1) + 0.5f);
+  return angleBinOfCosine_[cell];
 }
-}  // namespace
 
 std::int64_t PpfModel::key(const Eigen::Vector3f& p1, const Eigen::Vector3f& n1,
                            const Eigen::Vector3f& p2, const Eigen::Vector3f& n2) const {
   const Eigen::Vector3f d = p2 - p1;
   const float len = d.norm();
   if (len <= 0 || len >= q_.maxDistance) return -1;
-  const Eigen::Vector3f du = d / len;
   const int fd = static_cast<int>(len / q_.distanceStep);
-  const int a1 = std::min(angleBins_ - 1, static_cast<int>(angleBetween(n1, du) / q_.angleStep));
-  const int a2 = std::min(angleBins_ - 1, static_cast<int>(angleBetween(n2, du) / q_.angleStep));
-  const int a3 = std::min(angleBins_ - 1, static_cast<int>(angleBetween(n1, n2) / q_.angleStep));
   if (fd >= distanceBins_) return -1;
+  const float inv = 1.0f / len;
+  const int a1 = angleBin(n1.dot(d) * inv);
+  const int a2 = angleBin(n2.dot(d) * inv);
+  const int a3 = angleBin(n1.dot(n2));
   return ((static_cast<std::int64_t>(fd) * angleBins_ + a1) * angleBins_ + a2) * angleBins_ + a3;
 }
 
@@ -55,6 +55,14 @@ PpfModel PpfModel::train(const localization_common::ModelCloud& model, const Ppf
   m.q_ = q;
   m.distanceBins_ = static_cast<int>(std::ceil(q.maxDistance / q.distanceStep)) + 1;
   m.angleBins_ = static_cast<int>(std::ceil(std::numbers::pi_v<float> / q.angleStep));
+  // Angle bins looked up by cosine: a cell spans at most 0.2 degrees where it meets a bin edge
+  // away from 0 and 180 degrees, far below the bin width.
+  m.angleBinOfCosine_.resize(kCosineCells);
+  for (std::size_t i = 0; i < kCosineCells; ++i) {
+    const double c = -1.0 + 2.0 * static_cast<double>(i) / (kCosineCells - 1);
+    m.angleBinOfCosine_[i] = static_cast<std::uint8_t>(
+        std::min(m.angleBins_ - 1, static_cast<int>(std::acos(c) / q.angleStep)));
+  }
   const std::size_t bins = static_cast<std::size_t>(m.distanceBins_) * m.angleBins_ *
                            m.angleBins_ * m.angleBins_;
   const std::size_t n = model.points.size();

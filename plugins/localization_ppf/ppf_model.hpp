@@ -57,8 +57,12 @@ class PpfModel {
   std::size_t pointCount() const { return frames_.size(); }
 
  private:
+  static constexpr std::size_t kCosineCells = 8192;
+  int angleBin(float cosine) const;
+
   PpfQuantisation q_;
   int distanceBins_ = 0, angleBins_ = 0;
+  std::vector<std::uint8_t> angleBinOfCosine_;
   std::vector<std::uint32_t> offsets_;  // CSR: key -> [offsets_[key], offsets_[key + 1])
   std::vector<PpfEntry> entries_;
   std::vector<PairFrame> frames_;       // per model point

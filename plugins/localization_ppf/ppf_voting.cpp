@@ -86,8 +86,9 @@ Result<std::vector<Hypothesis>> voteAndCluster(const PpfModel& ppf, const lc::Mo
         if (i == r) continue;
         const auto key = ppf.key(pr, nr, scene.points[i], scene.normals[i]);
         if (key < 0) continue;
-        const float alphaS = frame.alpha(scene.points[i]);
         const auto [begin, end] = ppf.entries(key);
+        if (begin == end) continue;
+        const float alphaS = frame.alpha(scene.points[i]);
         for (const PpfEntry* e = begin; e != end; ++e) {
           float a = e->alpha - alphaS;
           if (a < -std::numbers::pi_v<float>) a += 2 * std::numbers::pi_v<float>;

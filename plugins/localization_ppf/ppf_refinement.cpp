@@ -1,0 +1,106 @@
+#include "plugins/localization_ppf/ppf_refinement.hpp"
+
+#include <numbers>
+
+#include "plugins/localization_common/plausibility.hpp"
+
+namespace pdk::plugins::localization_ppf {
+
+namespace lc = localization_common;
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+// Hypotheses seen through more than this after the coarse ICP are wrong, whatever max_violation
+// asks of the final pose: refinement rarely repairs them.
+constexpr double kScreenViolation = 0.2;
+
+bool passes(const lc::Verification& v, const RefinementInputs& in) {
+  return v.support() >= in.minSupport && v.violation() <= in.maxViolation;
+}
+}  // namespace
+
+Screened screenHypothesis(const RefinementInputs& in, const Pose& voted) {
+  Screened s;
+  s.pose = voted;
+  if (in.icp)
+    s.pose = lc::refineIcp(*in.coarseModel, voted, in.scene->coarse, *in.coarseGrid, in.coarseIcp)
+                 .pose;
+  s.check = lc::verifyPose(*in.coarseModel, s.pose, *in.view, in.scene->fine, *in.fineGrid,
+                           in.verify);
+  s.passed = s.check.support() >= 0.6 * in.minSupport && s.check.violation() <= kScreenViolation;
+  return s;
+}
+
+Refined refineHypothesis(const RefinementInputs& in, const Pose& screened) {
+  // Fitting and searching run on the sparser fit model; the fine model judges.
+  const auto& fitModel = *in.fineModel;
+  const auto& fine = in.scene->fine;
+  const auto& grid = *in.fineGrid;
+  const auto& view = *in.view;
+  auto verify = [&](const Pose& p) {
+    return lc::verifyPose(*in.fineModel, p, view, fine, grid, in.verify);
+  };
+  Refined r;
+  Pose pose = screened;
+  if (in.icp) {
+    const auto fit = lc::refineIcp(fitModel, pose, fine, grid, in.fineIcp);
+    pose = fit.pose;
+    // A direction the surface does not constrain (along the extrusion of a profile): the part's
+    // ends decide, so slide to the best-supported offset and fit again.
+    if (fit.weakRatio < 0.05) {
+      pose = lc::slideToBestSupport(fitModel, pose, fit.weakAxis, 0.15 * fitModel.diameter,
+                                    in.fineModel->spacing, view, fine, grid, in.verify);
+      lc::IcpOptions settle = in.fineIcp;
+      settle.iterations = 3;
+      settle.maxDistance = settle.minDistance;
+      settle.pointWeight = 0;  // keep the slid position along the free axis
+      pose = lc::refineIcp(fitModel, pose, fine, grid, settle).pose;
+    }
+  }
+  r.fineFit = r.pose = pose;
+  r.check = verify(pose);
+  // A near miss (ICP stopped a few degrees off in the clutter) gets a coarser search by support
+  // before it is judged; clearly wrong poses are not worth it.
+  if (!passes(r.check, in)) {
+    if (r.check.support() < 0.75 * in.minSupport || r.check.violation() > 1.5 * kScreenViolation)
+      return r;
+    const Pose rescued = lc::refineBySupport(fitModel, pose, view, fine, grid, in.verify,
+                                             2 * in.fineSpacing, 2 * kDeg, 3);
+    const auto check = verify(rescued);
+    if (!passes(check, in)) return r;
+    r.pose = pose = rescued;
+    r.check = check;
+  }
+  // Physically impossible: through the bin's floor or walls.
+  if (in.bin &&
+      lc::binPenetration(*in.fineModel, in.worldFromCamera * pose, *in.bin) > in.maxBinPenetration)
+    return r;
+  r.accepted = true;
+  return r;
+}
+
+Refined polishHypothesis(const RefinementInputs& in, const Refined& refined) {
+  // What ICP leaves free (a flat part's yaw and position) is set by the outline; then a pure
+  // point-to-plane ICP, which moves only what the surfaces constrain, takes out the bias the
+  // point-to-point rows leave there (sample points are not the scene's voxel centroids).
+  Refined r = refined;
+  Pose polished = lc::refineBySupport(*in.fineModel, r.pose, *in.view, in.scene->fine,
+                                      *in.fineGrid, in.verify, 0.5 * in.fineSpacing, 0.5 * kDeg,
+                                      2);
+  if (in.icp) {
+    lc::IcpOptions surfaces = in.fineIcp;
+    surfaces.iterations = 3;
+    surfaces.maxDistance = surfaces.minDistance;
+    surfaces.pointWeight = 0;
+    polished = lc::refineIcp(*in.fineModel, polished, in.scene->fine, *in.fineGrid, surfaces).pose;
+  }
+  const auto check =
+      lc::verifyPose(*in.fineModel, polished, *in.view, in.scene->fine, *in.fineGrid, in.verify);
+  if (check.support() >= r.check.support()) {
+    r.pose = polished;
+    r.check = check;
+  }
+  return r;
+}
+
+}  // namespace pdk::plugins::localization_ppf
