@@ -13,12 +13,14 @@
 #include "app/cli/evaluation/bop_dataset.hpp"
 #include "app/cli/evaluation/evaluation.hpp"
 #include "engine/cell/cell_json.hpp"
+#include "engine/core/heap.hpp"
 #include "plugins/localization_common/model_cloud.hpp"
 #include "plugins/localization_ppf/ppf_localization.hpp"
 
 using namespace pdk;
 
 int main(int argc, char** argv) {
+  keepLargeAllocationsInHeap();  // as the pdk tool does
   if (argc < 3) {
     std::cerr << "usage: bench_ppf_probe DATASET IMAGE [PARAMS_JSON]\n";
     return 2;

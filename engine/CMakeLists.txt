@@ -11,6 +11,7 @@ add_library(pdk_engine SHARED
   core/joint.cpp
   core/json_io.cpp
   core/text.cpp
+  core/heap.cpp
   geometry/mesh_loader.cpp
   grasping/grasp_candidates.cpp
   grasping/pick_order.cpp

@@ -3,10 +3,12 @@
 #include <iostream>
 
 #include "app/cli/cli_common.hpp"
+#include "engine/core/heap.hpp"
 #include "engine/version.hpp"
 
 int main(int argc, char** argv) {
   using namespace pdk::cli;
+  pdk::keepLargeAllocationsInHeap();  // frames allocate tens of MB each (engine/core/heap.hpp)
   CLI::App app{"PickingDK " PDK_VERSION_STRING ": bin-picking pipelines, headless", "pdk"};
   app.require_subcommand(1);
   app.fallthrough();  // global options such as --plugin-dir may also follow the sub-command

@@ -1,9 +1,5 @@
 #include "app/view/scene_view.hpp"
 
-#include <malloc.h>
-
-#include <mutex>
-
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -17,6 +13,7 @@
 #include <vtkInteractorStyleTrackballCamera.h>
 
 #include "app/view/scene_view_vtk.hpp"
+#include "engine/core/heap.hpp"
 
 namespace pdk::gui {
 
@@ -25,23 +22,10 @@ namespace {
 /// A click moves the mouse by at most this many pixels between press and release.
 constexpr int kClickSlop = 3;
 
-/// Mesa's software renderer (llvmpipe, the headless and VM case) allocates megabytes of vertex
-/// and bin memory for every frame and frees them again. With glibc's defaults those blocks are
-/// mmapped and the heap top is trimmed, so every frame page-faults them in anew: that cost half
-/// the frame time with a 300k-point cloud (bench/README.md "Monitor rendering"). Keep such blocks
-/// in the heap instead.
-void keepFrameAllocationsInHeap() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest allowed value
-    mallopt(M_TRIM_THRESHOLD, 256 << 20);
-  });
-}
-
 }  // namespace
 
 SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_unique<Impl>()) {
-  keepFrameAllocationsInHeap();
+  keepLargeAllocationsInHeap();  // llvmpipe allocates and frees megabytes per frame
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(false);
   setMinimumSize(200, 150);

@@ -6,31 +6,8 @@
 
 namespace pdk::plugins::localization_common {
 
-std::uint64_t PointGrid::key(int x, int y, int z) const {
-  // 21 bits per axis, offset so negative cells pack too.
-  constexpr std::int64_t kOffset = 1 << 20;
-  return (static_cast<std::uint64_t>(x + kOffset) << 42) |
-         (static_cast<std::uint64_t>(y + kOffset) << 21) | static_cast<std::uint64_t>(z + kOffset);
-}
-
-const PointGrid::Slot* PointGrid::find(std::uint64_t key) const {
-  if (slots_.empty()) return nullptr;
-  const std::size_t mask = slots_.size() - 1;
-  for (std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);;
-       i = (i + 1) & mask) {
-    const Slot& s = slots_[i];
-    if (s.key == key) return &s;
-    if (s.key == ~std::uint64_t{0}) return nullptr;
-  }
-}
-
-Eigen::Vector3i PointGrid::cellOf(const Eigen::Vector3f& p) const {
-  return {static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_)),
-          static_cast<int>(std::floor(p.z() / cell_))};
-}
-
 PointGrid::PointGrid(const std::vector<Eigen::Vector3f>& points, float cellSize)
-    : points_(&points), cell_(cellSize) {
+    : points_(&points), cell_(cellSize), inverseCell_(1.0f / cellSize) {
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
   keyed.reserve(points.size());
   for (std::uint32_t i = 0; i < points.size(); ++i) {

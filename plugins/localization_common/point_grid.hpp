@@ -24,18 +24,43 @@ class PointGrid {
   const std::vector<Eigen::Vector3f>& points() const { return *points_; }
 
  private:
-  std::uint64_t key(int x, int y, int z) const;
-  Eigen::Vector3i cellOf(const Eigen::Vector3f& p) const;
+  // Inline: the queries' hot path.
+  static std::uint64_t key(int x, int y, int z) {
+    // 21 bits per axis, offset so negative cells pack too.
+    constexpr std::int64_t kOffset = 1 << 20;
+    return (static_cast<std::uint64_t>(x + kOffset) << 42) |
+           (static_cast<std::uint64_t>(y + kOffset) << 21) |
+           static_cast<std::uint64_t>(z + kOffset);
+  }
+  static int floorToInt(float x) {
+    // Truncation of a shifted value (exact in double over the keys' range): std::floor is a
+    // library call without SSE4.1.
+    constexpr int kShift = 1 << 20;
+    return static_cast<int>(static_cast<double>(x) + kShift) - kShift;
+  }
+  Eigen::Vector3i cellOf(const Eigen::Vector3f& p) const {
+    return {floorToInt(p.x() * inverseCell_), floorToInt(p.y() * inverseCell_),
+            floorToInt(p.z() * inverseCell_)};
+  }
 
   const std::vector<Eigen::Vector3f>* points_ = nullptr;
-  float cell_ = 1;
+  float cell_ = 1, inverseCell_ = 1;
   // Cell key -> [begin, end) in order_, in an open-addressing table (linear probing, a power
   // of two of slots, at most half full): the queries' hot path, twice as fast as a std map.
   struct Slot {
     std::uint64_t key = ~std::uint64_t{0};  // all ones: free (real keys use 63 bits)
     std::uint32_t begin = 0, end = 0;
   };
-  const Slot* find(std::uint64_t key) const;
+  const Slot* find(std::uint64_t key) const {
+    if (slots_.empty()) return nullptr;
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);;
+         i = (i + 1) & mask) {
+      const Slot& s = slots_[i];
+      if (s.key == key) return &s;
+      if (s.key == ~std::uint64_t{0}) return nullptr;
+    }
+  }
   /// Calls `visit(index, squaredDistance)` for every point in the cells the cube of half-edge
   /// `reach` around `centre` touches.
   template <class Visit>

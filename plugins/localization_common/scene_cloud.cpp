@@ -208,10 +208,4 @@ std::optional<DepthView> DepthView::fromFrame(const Frame& frame) {
   return std::nullopt;
 }
 
-float DepthView::depth(int u, int v) const {
-  if (u < 0 || v < 0 || u >= static_cast<int>(k_.width) || v >= static_cast<int>(k_.height))
-    return 0.0f;
-  return z_[static_cast<std::size_t>(v) * k_.width + static_cast<std::size_t>(u)];
-}
-
 }  // namespace pdk::plugins::localization_common

@@ -61,7 +61,11 @@ class DepthView {
   /// image (verification then falls back to nearest-neighbour support only).
   static std::optional<DepthView> fromFrame(const Frame& frame);
   /// Depth (m) at pixel (u, v); 0 when unknown or outside.
-  float depth(int u, int v) const;
+  float depth(int u, int v) const {
+    if (u < 0 || v < 0 || u >= static_cast<int>(k_.width) || v >= static_cast<int>(k_.height))
+      return 0.0f;
+    return z_[static_cast<std::size_t>(v) * k_.width + static_cast<std::size_t>(u)];
+  }
   const CameraIntrinsics& intrinsics() const { return k_; }
 
  private:

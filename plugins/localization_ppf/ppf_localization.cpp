@@ -149,11 +149,8 @@ Status PpfLocalization::configure(const nlohmann::json& params, const ServiceCon
     auto fine = lc::sampleModel(*surface, std::max(1.5 * s_.fineSpacing, 0.02 * diameter),
                                 part.symmetry);
     if (!fine) return std::unexpected(fine.error());
-    auto fit = lc::sampleModel(*surface, 2 * fine->spacing, part.symmetry);
-    if (!fit) return std::unexpected(fit.error());
     coarseModel_ = std::move(*coarse);
     fineModel_ = std::move(*fine);
-    fitModel_ = std::move(*fit);
     PpfQuantisation q;
     q.distanceStep = static_cast<float>(s_.samplingDistance * diameter);
     q.angleStep = static_cast<float>(s_.angleStep * kDeg);
@@ -220,7 +217,6 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
   RefinementInputs in;
   in.coarseModel = &coarseModel_;
   in.fineModel = &fineModel_;
-  in.fitModel = &fitModel_;
   in.scene = &*scene;
   in.coarseGrid = &coarseGrid;
   in.fineGrid = &fineGrid;

@@ -81,8 +81,7 @@ class PpfLocalization : public Localization {
  private:
   PpfSettings s_;
   localization_common::ModelCloud coarseModel_;  // voting and ICP
-  localization_common::ModelCloud fitModel_;     // fine ICP and the searches by support
-  localization_common::ModelCloud fineModel_;    // verification and the polish
+  localization_common::ModelCloud fineModel_;    // fine ICP and verification
   std::shared_ptr<const PpfModel> ppf_;
   cell::Bin bin_;
   bool hasBin_ = false;

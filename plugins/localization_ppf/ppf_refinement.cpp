@@ -32,29 +32,26 @@ Screened screenHypothesis(const RefinementInputs& in, const Pose& voted) {
 }
 
 Refined refineHypothesis(const RefinementInputs& in, const Pose& screened) {
-  // Fitting and searching run on the sparser fit model; the fine model judges.
-  const auto& fitModel = *in.fineModel;
+  const auto& model = *in.fineModel;
   const auto& fine = in.scene->fine;
   const auto& grid = *in.fineGrid;
   const auto& view = *in.view;
-  auto verify = [&](const Pose& p) {
-    return lc::verifyPose(*in.fineModel, p, view, fine, grid, in.verify);
-  };
+  auto verify = [&](const Pose& p) { return lc::verifyPose(model, p, view, fine, grid, in.verify); };
   Refined r;
   Pose pose = screened;
   if (in.icp) {
-    const auto fit = lc::refineIcp(fitModel, pose, fine, grid, in.fineIcp);
+    const auto fit = lc::refineIcp(model, pose, fine, grid, in.fineIcp);
     pose = fit.pose;
     // A direction the surface does not constrain (along the extrusion of a profile): the part's
     // ends decide, so slide to the best-supported offset and fit again.
     if (fit.weakRatio < 0.05) {
-      pose = lc::slideToBestSupport(fitModel, pose, fit.weakAxis, 0.15 * fitModel.diameter,
+      pose = lc::slideToBestSupport(model, pose, fit.weakAxis, 0.15 * model.diameter,
                                     in.fineModel->spacing, view, fine, grid, in.verify);
       lc::IcpOptions settle = in.fineIcp;
       settle.iterations = 3;
       settle.maxDistance = settle.minDistance;
       settle.pointWeight = 0;  // keep the slid position along the free axis
-      pose = lc::refineIcp(fitModel, pose, fine, grid, settle).pose;
+      pose = lc::refineIcp(model, pose, fine, grid, settle).pose;
     }
   }
   r.fineFit = r.pose = pose;
@@ -64,7 +61,7 @@ Refined refineHypothesis(const RefinementInputs& in, const Pose& screened) {
   if (!passes(r.check, in)) {
     if (r.check.support() < 0.75 * in.minSupport || r.check.violation() > 1.5 * kScreenViolation)
       return r;
-    const Pose rescued = lc::refineBySupport(fitModel, pose, view, fine, grid, in.verify,
+    const Pose rescued = lc::refineBySupport(model, pose, view, fine, grid, in.verify,
                                              2 * in.fineSpacing, 2 * kDeg, 3);
     const auto check = verify(rescued);
     if (!passes(check, in)) return r;

@@ -20,8 +20,7 @@ namespace pdk::plugins::localization_ppf {
 /// What refinement reads; shared by every hypothesis of a frame.
 struct RefinementInputs {
   const localization_common::ModelCloud* coarseModel = nullptr;  ///< voting and coarse ICP
-  const localization_common::ModelCloud* fitModel = nullptr;     ///< fine ICP, slide, rescue
-  const localization_common::ModelCloud* fineModel = nullptr;    ///< verification, polish
+  const localization_common::ModelCloud* fineModel = nullptr;    ///< fine ICP and verification
   const localization_common::Scene* scene = nullptr;
   const localization_common::PointGrid* coarseGrid = nullptr;
   const localization_common::PointGrid* fineGrid = nullptr;

@@ -101,16 +101,26 @@ Result<std::vector<Hypothesis>> voteAndCluster(const PpfModel& ppf, const lc::Mo
         }
       }
       // The best cells of this reference.
+      // Blocks whose maximum cannot enter the list are skipped whole (the maximum vectorises).
       std::vector<std::pair<int, std::size_t>> best;  // (votes, cell)
-      for (std::size_t c = 0; c < acc.size(); ++c) {
-        const int v = acc[c];
-        if (v == 0) continue;
-        if (static_cast<int>(best.size()) < o.peaksPerReference) {
-          best.emplace_back(v, c);
-          std::sort(best.begin(), best.end(), std::greater<>());
-        } else if (v > best.back().first) {
-          best.back() = {v, c};
-          std::sort(best.begin(), best.end(), std::greater<>());
+      constexpr std::size_t kBlock = 64;
+      for (std::size_t b0 = 0; b0 < acc.size(); b0 += kBlock) {
+        const std::size_t b1 = std::min(acc.size(), b0 + kBlock);
+        std::uint16_t blockMax = 0;
+        for (std::size_t c = b0; c < b1; ++c) blockMax = std::max(blockMax, acc[c]);
+        const int bar =
+            static_cast<int>(best.size()) < o.peaksPerReference ? 0 : best.back().first;
+        if (blockMax <= bar) continue;
+        for (std::size_t c = b0; c < b1; ++c) {
+          const int v = acc[c];
+          if (v == 0) continue;
+          if (static_cast<int>(best.size()) < o.peaksPerReference) {
+            best.emplace_back(v, c);
+            std::sort(best.begin(), best.end(), std::greater<>());
+          } else if (v > best.back().first) {
+            best.back() = {v, c};
+            std::sort(best.begin(), best.end(), std::greater<>());
+          }
         }
       }
       for (std::size_t k = 0; k < best.size(); ++k) {
