@@ -93,9 +93,9 @@ int main(int argc, char** argv) {
     const auto [angle, offset] = plugins::localization_common::symmetricPoseDistance(
         d.cameraFromModel, cameraFromWorld * truth[static_cast<std::size_t>(g)].pose,
         ppf.model().symmetries);
-    std::printf("  score %.3f violation %.3f votes %d -> gt %d mssd %.1f mm (%.1f deg, %.1f mm) "
-                "visible %.2f",
-                d.score, d.violation, d.votes, g, mssd * 1000, angle * 180 / 3.14159265,
+    std::printf("  score %.3f violation %.3f occluded %.3f unknown %.3f votes %d -> gt %d "
+                "mssd %.1f mm (%.1f deg, %.1f mm) visible %.2f",
+                d.score, d.violation, d.occluded, d.unknown, d.votes, g, mssd * 1000, angle * 180 / 3.14159265,
                 offset * 1000, visible);
     if (mssd >= threshold) {
       const Eigen::Vector3d inModel =

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <string_view>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -14,7 +15,7 @@ namespace pdk::cli {
 namespace {
 
 constexpr int kWidth = 960, kHeight = 600;
-constexpr int kLeft = 90, kRight = 100, kTop = 60, kBottom = 80;
+constexpr int kLeft = 90, kRight = 100, kTop = 80, kBottom = 80;
 const cv::Scalar kInk(40, 40, 40), kGrid(225, 225, 225);
 const cv::Scalar kRecall(180, 90, 20), kPrecision(60, 160, 60), kTime(40, 40, 200);  // BGR
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
@@ -126,7 +127,7 @@ Status writeSweepPlot(const std::filesystem::path& file, const std::vector<Sweep
     series([&](const SweepRow& r) { return pyRate(r.recall); }, kRecall, 0);
     series([&](const SweepRow& r) { return pyTime(r.meanSeconds); }, kTime, 2);
 
-    // Legend, top left inside the axes.
+    // Legend, one row between the title and the axes: it never hides a value.
     struct Entry {
       const char* name;
       cv::Scalar color;
@@ -135,15 +136,13 @@ Status writeSweepPlot(const std::filesystem::path& file, const std::vector<Sweep
     const Entry entries[] = {{"detection rate (recall)", kRecall, 0},
                              {"precision", kPrecision, 1},
                              {"mean time (s)", kTime, 2}};
-    cv::rectangle(img, {x0 + 10, y1 + 4}, {x0 + 250, y1 + 76}, cv::Scalar(255, 255, 255),
-                  cv::FILLED);
-    cv::rectangle(img, {x0 + 10, y1 + 4}, {x0 + 250, y1 + 76}, kGrid, 1);
-    int ly = y1 + 18;
+    int lx = x0 + 10;
+    const int ly = y1 - 22;
     for (const auto& e : entries) {
-      cv::line(img, {x0 + 20, ly}, {x0 + 50, ly}, e.color, 2, cv::LINE_AA);
-      marker(img, {x0 + 35, ly}, e.shape, e.color);
-      text(img, e.name, {x0 + 60, ly}, 0.5, kInk, 0, 1);
-      ly += 22;
+      cv::line(img, {lx, ly}, {lx + 30, ly}, e.color, 2, cv::LINE_AA);
+      marker(img, {lx + 15, ly}, e.shape, e.color);
+      text(img, e.name, {lx + 40, ly}, 0.5, kInk, 0, 1);
+      lx += 60 + 9 * static_cast<int>(std::string_view(e.name).size());
     }
     if (!cv::imwrite(file.string(), img))
       return fail(ErrorCode::FormatError,

@@ -321,7 +321,9 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
     std::vector<Detection> candidates;
     for (const auto i : unique) {
       const auto& r = refined[i];
-      candidates.push_back({r.pose, r.check.support(), r.check.violation(), hyps[distinct[i]].votes});
+      const double facing = std::max(1, r.check.facing);
+      candidates.push_back({r.pose, r.check.support(), r.check.violation(), hyps[distinct[i]].votes,
+                            r.check.occluded / facing, r.check.unknown / facing});
     }
     st.passedQuick += order.size();
     st.passedDistinct += distinct.size();

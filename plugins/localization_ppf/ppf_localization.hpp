@@ -50,6 +50,8 @@ class PpfLocalization : public Localization {
     double score = 0;       ///< verified support: share of the camera-facing model surface seen
     double violation = 0;   ///< share of the supported+violating points the sensor saw through
     int votes = 0;          ///< votes of the pose cluster
+    double occluded = 0;    ///< share of the camera-facing model surface something covers
+    double unknown = 0;     ///< share with no measurement or one between the tolerances
   };
   /// What each stage of detect() kept, for tuning and diagnostics.
   struct Stats {
