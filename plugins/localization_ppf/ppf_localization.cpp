@@ -26,6 +26,24 @@ constexpr std::size_t kMaxModelPoints = 5000;
 // Screened hypotheses this close (fraction of the diameter, and angle) are one.
 constexpr double kRepeatDistance = 0.05;
 constexpr double kRepeatAngle = 10 * kDeg;
+
+/// Indices of the `items` (Screened or Refined) that `keep` accepts, best support first, without
+/// those `same` as a better one: greedy non-maximum suppression over poses.
+template <class Item, class Keep, class Same>
+std::vector<std::size_t> bestDistinct(const std::vector<Item>& items, Keep keep, Same same) {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (keep(i)) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return items[a].check.support() > items[b].check.support();
+  });
+  std::vector<std::size_t> kept;
+  for (const auto i : order)
+    if (std::none_of(kept.begin(), kept.end(),
+                     [&](std::size_t k) { return same(items[k].pose, items[i].pose); }))
+      kept.push_back(i);
+  return kept;
+}
 }  // namespace
 
 params::Schema PpfLocalization::schema() {
@@ -261,31 +279,19 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
     st.votingSeconds += lap();
     const auto& hyps = *hypotheses;
     std::vector<Screened> screened(hyps.size());
-    if (!parallelFor(hyps.size(),
-                     [&](std::size_t h) { screened[h] = screenHypothesis(in, hyps[h].cameraFromModel); }))
+    if (!parallelFor(hyps.size(), [&](std::size_t h) {
+          screened[h] = screenHypothesis(in, hyps[h].cameraFromModel);
+        }))
       return fail(ErrorCode::Aborted, "localization stopped");
     st.screenSeconds += lap();
     // Hypotheses of one part mostly meet after the coarse ICP: the best screened of them is
     // refined, the others would only repeat its work.
-    std::vector<std::size_t> order;
-    for (std::size_t h = 0; h < hyps.size(); ++h)
-      if (screened[h].passed) order.push_back(h);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return screened[a].check.support() > screened[b].check.support();
-    });
-    std::vector<std::size_t> distinct;
-    for (const auto h : order) {
-      bool repeat = false;
-      for (const auto k : distinct) {
-        const auto [angle, dist] = lc::symmetricPoseDistance(
-            screened[k].pose, screened[h].pose, fineModel_.symmetries);
-        if (dist < kRepeatDistance * diameter && angle < kRepeatAngle) {
-          repeat = true;
-          break;
-        }
-      }
-      if (!repeat) distinct.push_back(h);
-    }
+    const auto distinct = bestDistinct(
+        screened, [&](std::size_t h) { return screened[h].passed; },
+        [&](const Pose& a, const Pose& b) {
+          const auto [angle, dist] = lc::symmetricPoseDistance(a, b, fineModel_.symmetries);
+          return dist < kRepeatDistance * diameter && angle < kRepeatAngle;
+        });
     std::vector<Refined> refined(distinct.size());
     if (!parallelFor(distinct.size(), [&](std::size_t i) {
           refined[i] = refineHypothesis(in, screened[distinct[i]].pose);
@@ -298,21 +304,14 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
       const auto [angle, dist] = lc::symmetricPoseDistance(a, b, fineModel_.symmetries);
       return dist < 0.2 * diameter && angle < 30 * kDeg;
     };
-    std::vector<std::size_t> best;
-    for (std::size_t i = 0; i < distinct.size(); ++i)
-      if (refined[i].accepted) best.push_back(i);
-    std::stable_sort(best.begin(), best.end(), [&](std::size_t a, std::size_t b) {
-      return refined[a].check.support() > refined[b].check.support();
-    });
-    std::vector<std::size_t> unique;
-    for (const auto i : best) {
-      bool repeat = std::any_of(out.begin(), out.end(), [&](const Detection& d) {
-        return sameAs(d.cameraFromModel, refined[i].pose);
-      });
-      for (std::size_t k = 0; k < unique.size() && !repeat; ++k)
-        repeat = sameAs(refined[unique[k]].pose, refined[i].pose);
-      if (!repeat) unique.push_back(i);
-    }
+    const auto unique = bestDistinct(
+        refined,
+        [&](std::size_t i) {
+          return refined[i].accepted && std::none_of(out.begin(), out.end(), [&](const Detection& d) {
+                   return sameAs(d.cameraFromModel, refined[i].pose);
+                 });
+        },
+        sameAs);
     if (!parallelFor(unique.size(), [&](std::size_t k) {
           refined[unique[k]] = polishHypothesis(in, refined[unique[k]]);
         }))
@@ -325,7 +324,8 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
       candidates.push_back({r.pose, r.check.support(), r.check.violation(), hyps[distinct[i]].votes,
                             r.check.occluded / facing, r.check.unknown / facing});
     }
-    st.passedQuick += order.size();
+    st.passedQuick += static_cast<std::size_t>(
+        std::count_if(screened.begin(), screened.end(), [](const Screened& x) { return x.passed; }));
     st.passedDistinct += distinct.size();
     if (stats) {
       std::vector<int> refinedIndex(hyps.size(), -1);
