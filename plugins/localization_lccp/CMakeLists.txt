@@ -1,6 +1,7 @@
 # LCCPLocalization: supervoxels + LCCP segmentation (PCL), ICP of the part model per segment,
 # verification against the scene. PCL through pkg-config only (PLATFORM-NOTES trap 2).
 find_package(PkgConfig REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 pkg_check_modules(PCL_LCCP REQUIRED IMPORTED_TARGET
   pcl_segmentation pcl_features pcl_filters pcl_kdtree pcl_search pcl_common)
 
@@ -13,7 +14,7 @@ add_library(pdk_localization_lccp_core STATIC
 set_target_properties(pdk_localization_lccp_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(pdk_localization_lccp_core
   PUBLIC pdk_engine pdk_localization_common
-  PRIVATE PkgConfig::PCL_LCCP)
+  PRIVATE PkgConfig::PCL_LCCP OpenMP::OpenMP_CXX)
 target_compile_options(pdk_localization_lccp_core PRIVATE -Wall -Wextra)
 
 pdk_add_plugin(pdk_localization_lccp SOURCES plugin.cpp LIBRARIES pdk_localization_lccp_core)

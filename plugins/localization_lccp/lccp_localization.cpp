@@ -18,6 +18,11 @@ namespace pdk::plugins::localization_lccp {
 
 namespace lc = localization_common;
 
+namespace {
+/// At most about this many scene points near a fitted part refine its pose.
+constexpr std::size_t kWidePoints = 3000;
+}  // namespace
+
 LccpLocalization::LccpLocalization() = default;
 LccpLocalization::~LccpLocalization() = default;
 
@@ -84,6 +89,8 @@ Result<std::vector<ObjectPose>> LccpLocalization::localize(const Frame& frame,
 
     std::vector<char> claimed(scene.size(), 0);
     std::vector<Pose> found;  // camera from model
+    std::vector<std::uint32_t> nearIndices;
+    std::vector<Eigen::Vector3f> near, nearNormals;
     for (const auto& segment : segments) {
       if (stop.stop_requested()) return fail(ErrorCode::Aborted, "localization stopped");
       if (segment.size() < std::size_t(s.minSegmentPoints)) break;  // largest first
@@ -105,13 +112,18 @@ Result<std::vector<ObjectPose>> LccpLocalization::localize(const Frame& frame,
         if (fit.rms > s.fitnessThreshold || fit.inlierFraction < s.minInlierFraction) continue;
         // Refined on every scene point near the fitted model (the part's other segments too),
         // kept when the segment itself still fits.
-        std::vector<Eigen::Vector3f> near, nearNormals;
-        const Eigen::Vector3d centre = fit.worldFromModel * fitter_->centroid();
-        for (std::size_t i = 0; i < scene.size(); ++i)
-          if ((scene.points[i].cast<double>() - centre).norm() < 0.6 * model.diameter) {
-            near.push_back(scene.points[i]);
-            nearNormals.push_back(scene.normals[i]);
-          }
+        const Eigen::Vector3f centre = (fit.worldFromModel * fitter_->centroid()).cast<float>();
+        grid.radius(centre, static_cast<float>(0.6 * model.diameter), nearIndices);
+        std::sort(nearIndices.begin(), nearIndices.end());  // scene order: a repeatable sum
+        // An even subset is enough to pull the pose onto the part's other faces: ICP's cost
+        // grows with the points, its accuracy hardly beyond a few thousand.
+        const std::size_t stride = (nearIndices.size() + kWidePoints - 1) / kWidePoints;
+        near.clear();
+        nearNormals.clear();
+        for (std::size_t k = 0; k < nearIndices.size(); k += std::max<std::size_t>(1, stride)) {
+          near.push_back(scene.points[nearIndices[k]]);
+          nearNormals.push_back(scene.normals[nearIndices[k]]);
+        }
         const Fit wide = fitter_->refine(near, nearNormals, fit.worldFromModel, s.icpIterations,
                                          inlier, inlier);
         const Fit check = fitter_->score(pts, wide.worldFromModel, inlier);

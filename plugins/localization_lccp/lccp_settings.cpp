@@ -36,8 +36,9 @@ params::Schema lccpSchema() {
       real("verify_tolerance").withLabel("Verification tolerance").withUnit("mm").range(0.1, 50)
           .defaults(3.0).inGroup("Verification")
           .withDoc("A visible model point is confirmed when the measured depth is this close."),
-      real("min_support").withLabel("Minimum support").range(0, 1).defaults(0.35).inGroup("Verification")
-          .withDoc("Share of the model points the camera should see that the scene confirms."),
+      real("min_support").withLabel("Minimum support").range(0, 1).defaults(0.5).inGroup("Verification")
+          .withDoc("Share of the model points the camera should see that the scene confirms (0 to "
+                   "1). Below about 0.5, wrong poses in a dense pile start to pass."),
       real("max_violation").withLabel("Maximum free-space violation").range(0, 1).defaults(0.1)
           .inGroup("Verification")
           .withDoc("Share of the visible model points where the camera sees through the part."),

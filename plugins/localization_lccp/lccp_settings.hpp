@@ -21,7 +21,7 @@ struct LccpSettings {
   double fitnessThreshold = 0.0015;  ///< largest RMS distance of a segment to the fitted model, m
   double minInlierFraction = 0.7;    ///< share of segment points near the fitted model
   double verifyTolerance = 0.003;    ///< depth agreement of a model point with the scene, m
-  double minSupport = 0.35;          ///< share of visible model points the scene confirms
+  double minSupport = 0.5;           ///< share of visible model points the scene confirms
   double maxViolation = 0.1;         ///< share of visible model points the scene sees through
   double roiMargin = 0.003;          ///< kept away from the bin's walls and floor, m
   int maxPoses = 50;

@@ -8,13 +8,57 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/point_types.h>
+#include <flann/algorithms/dist.h>
+#include <flann/algorithms/kdtree_single_index.h>
+#include <flann/util/result_set.h>
 
 namespace pdk::plugins::localization_lccp {
 
+namespace {
+
+/// The k nearest points within a radius, nearest first: the search prunes every branch beyond
+/// the radius from the start (a query far from the model ends at once).
+class NearestWithin : public flann::ResultSet<float> {
+ public:
+  NearestWithin(int capacity, float radius, int* indices, float* squaredDistances)
+      : capacity_(capacity), worst_(radius * radius), indices_(indices), d2_(squaredDistances) {}
+  bool full() const override { return count_ == capacity_; }
+  float worstDist() const override { return worst_; }
+  void addPoint(float dist, std::size_t index) override {
+    if (dist >= worst_) return;
+    if (count_ < capacity_) ++count_;
+    int i = count_ - 1;
+    for (; i > 0 && d2_[i - 1] > dist; --i) {
+      d2_[i] = d2_[i - 1];
+      indices_[i] = indices_[i - 1];
+    }
+    d2_[i] = dist;
+    indices_[i] = static_cast<int>(index);
+    if (count_ == capacity_) worst_ = d2_[capacity_ - 1];
+  }
+  int count() const { return count_; }
+
+ private:
+  int capacity_, count_ = 0;
+  float worst_;
+  int* indices_;
+  float* d2_;
+};
+
+}  // namespace
+
+/// A kd-tree over the model points, queried one point at a time without the per-call overhead
+/// of PCL's wrapper (which opens an OpenMP region and copies vectors on every query).
 struct ModelFitter::Index {
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  std::vector<float> coordinates;  // x y z per point: the tree's dataset
+  std::unique_ptr<flann::KDTreeSingleIndex<flann::L2_Simple<float>>> tree;
+
+  /// Up to `k` model points within `radius` of `q`, nearest first; returns how many.
+  int nearest(const Eigen::Vector3f& q, int k, float radius, int* indices, float* d2) const {
+    NearestWithin result(k, radius, indices, d2);
+    tree->findNeighbors(result, q.data(), flann::SearchParams(-1, 0.0f, true));
+    return result.count();
+  }
 };
 
 namespace {
@@ -50,9 +94,12 @@ std::vector<std::size_t> subsample(std::size_t n, std::size_t limit) {
 ModelFitter::ModelFitter(localization_common::ModelCloud model)
     : model_(std::move(model)), index_(new Index) {
   std::tie(axes_, centroid_) = principalFrame(model_.points);
-  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (const auto& p : model_.points) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  index_->tree.setInputCloud(cloud);
+  for (const auto& p : model_.points)
+    index_->coordinates.insert(index_->coordinates.end(), {p.x(), p.y(), p.z()});
+  const flann::Matrix<float> data(index_->coordinates.data(), model_.points.size(), 3);
+  index_->tree = std::make_unique<flann::KDTreeSingleIndex<flann::L2_Simple<float>>>(
+      data, flann::KDTreeSingleIndexParams(15));
+  index_->tree->buildIndex();
 }
 
 ModelFitter::~ModelFitter() = default;
@@ -60,16 +107,16 @@ ModelFitter::~ModelFitter() = default;
 Fit ModelFitter::score(const std::vector<Eigen::Vector3f>& points, const Pose& worldFromModel,
                        double inlierDistance) const {
   const Eigen::Isometry3f modelFromWorld = worldFromModel.inverse().cast<float>();
-  std::vector<int> k(1);
-  std::vector<float> d2(1);
+  const float radius = std::nextafter(static_cast<float>(inlierDistance), 1.0f);
+  int k = 0;
+  float d2 = 0;
   double sum = 0;
   std::size_t inliers = 0;
   for (const auto& p : points) {
-    const Eigen::Vector3f q = modelFromWorld * p;
-    if (index_->tree.nearestKSearch(pcl::PointXYZ(q.x(), q.y(), q.z()), 1, k, d2) < 1) continue;
-    if (d2[0] > inlierDistance * inlierDistance) continue;
+    if (index_->nearest(modelFromWorld * p, 1, radius, &k, &d2) < 1) continue;
+    if (d2 > inlierDistance * inlierDistance) continue;
     ++inliers;
-    sum += d2[0];
+    sum += d2;
   }
   Fit fit;
   fit.worldFromModel = worldFromModel;
@@ -84,14 +131,14 @@ std::vector<char> ModelFitter::inlierMask(const std::vector<Eigen::Vector3f>& po
   const Eigen::Isometry3f modelFromWorld = worldFromModel.inverse().cast<float>();
   const float reach = static_cast<float>(model_.diameter);
   const Eigen::Vector3f centre = centroid_.cast<float>();
-  std::vector<int> k(1);
-  std::vector<float> d2(1);
+  const float radius = std::nextafter(static_cast<float>(inlierDistance), 1.0f);
+  int k = 0;
+  float d2 = 0;
   std::vector<char> mask(points.size(), 0);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3f q = modelFromWorld * points[i];
     if ((q - centre).norm() > reach) continue;
-    mask[i] = index_->tree.nearestKSearch(pcl::PointXYZ(q.x(), q.y(), q.z()), 1, k, d2) > 0 &&
-              d2[0] <= inlierDistance * inlierDistance;
+    mask[i] = index_->nearest(q, 1, radius, &k, &d2) > 0 && d2 <= inlierDistance * inlierDistance;
   }
   return mask;
 }
@@ -104,8 +151,8 @@ Fit ModelFitter::refine(const std::vector<Eigen::Vector3f>& points,
   // direction the segment does not constrain (along a channel) does not drift.
   Pose modelFromWorld = start.inverse();
   constexpr int kNeighbours = 8;
-  std::vector<int> k(kNeighbours);
-  std::vector<float> d2(kNeighbours);
+  int k[kNeighbours];
+  float d2[kNeighbours];
   const double shrink =
       iterations > 1 ? std::pow(inlierDistance / startDistance, 1.0 / (iterations - 1)) : 1.0;
   double maxDistance = startDistance;
@@ -118,8 +165,9 @@ Fit ModelFitter::refine(const std::vector<Eigen::Vector3f>& points,
     for (std::size_t i = 0; i < points.size(); ++i) {
       const Eigen::Vector3d p = modelFromWorld * points[i].cast<double>();
       // The nearest model point whose normal agrees: a thin sheet's other face is close too.
-      const int found = index_->tree.nearestKSearch(
-          pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())), kNeighbours, k, d2);
+      const int found =
+          index_->nearest(p.cast<float>(), kNeighbours,
+                          std::nextafter(static_cast<float>(maxDistance), 1.0f), k, d2);
       int match = -1;
       const Eigen::Vector3d sceneNormal =
           normals.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(R * normals[i].cast<double>());
@@ -183,30 +231,32 @@ std::vector<Fit> ModelFitter::fitSegment(const std::vector<Eigen::Vector3f>& poi
   std::nth_element(depths.begin(), depths.begin() + depths.size() / 50, depths.end());
   const float segmentFront = depths[depths.size() / 50];
   const auto quality = [](const Fit& f) { return f.inlierFraction - 50 * f.rms; };
-  std::vector<Fit> coarse;
-  for (int permutation = 0; permutation < 3; ++permutation) {
+  // The twelve guesses are independent: each fills its own slot, on as many threads as there
+  // are, with the same result on any number of them.
+  std::vector<Fit> coarse(12);
+#pragma omp parallel for schedule(dynamic)
+  for (int guessIndex = 0; guessIndex < 12; ++guessIndex) {
+    const int permutation = guessIndex / 4, flip = guessIndex % 4;
     Eigen::Matrix3d permuted;
     for (int c = 0; c < 3; ++c) permuted.col(c) = axes_.col((c + permutation) % 3);
-    for (int flip = 0; flip < 4; ++flip) {
-      const Eigen::Vector3d signs((flip & 1) ? -1 : 1, (flip & 2) ? -1 : 1,
-                                  ((flip & 1) ? -1 : 1) * ((flip & 2) ? -1 : 1));
-      // Maps the model's (permuted) principal axes onto the segment's.
-      const Eigen::Matrix3d R = axes * signs.asDiagonal() * permuted.transpose();
-      Pose guess = Pose::Identity();
-      guess.linear() = R;
-      guess.translation() = centroid - R * centroid_;
-      // The camera sees the part's front: its nearest model point goes to the segment's front.
-      float modelFront = std::numeric_limits<float>::infinity();
-      const Eigen::Matrix3f Rf = R.cast<float>();
-      const Eigen::Vector3f tf = guess.translation().cast<float>();
-      for (const auto& m : model_.points) modelFront = std::min(modelFront, (Rf * m + tf).z());
-      guess.translation().z() += segmentFront - modelFront;
-      coarse.push_back(refine(fewPoints, fewNormals, guess, std::max(5, iterations / 2),
-                              startDistance, inlierDistance));
-    }
+    const Eigen::Vector3d signs((flip & 1) ? -1 : 1, (flip & 2) ? -1 : 1,
+                                ((flip & 1) ? -1 : 1) * ((flip & 2) ? -1 : 1));
+    // Maps the model's (permuted) principal axes onto the segment's.
+    const Eigen::Matrix3d R = axes * signs.asDiagonal() * permuted.transpose();
+    Pose guess = Pose::Identity();
+    guess.linear() = R;
+    guess.translation() = centroid - R * centroid_;
+    // The camera sees the part's front: its nearest model point goes to the segment's front.
+    float modelFront = std::numeric_limits<float>::infinity();
+    const Eigen::Matrix3f Rf = R.cast<float>();
+    const Eigen::Vector3f tf = guess.translation().cast<float>();
+    for (const auto& m : model_.points) modelFront = std::min(modelFront, (Rf * m + tf).z());
+    guess.translation().z() += segmentFront - modelFront;
+    coarse[static_cast<std::size_t>(guessIndex)] = refine(
+        fewPoints, fewNormals, guess, std::max(5, iterations / 2), startDistance, inlierDistance);
   }
-  std::sort(coarse.begin(), coarse.end(),
-            [&](const Fit& a, const Fit& b) { return quality(a) > quality(b); });
+  std::stable_sort(coarse.begin(), coarse.end(),
+                   [&](const Fit& a, const Fit& b) { return quality(a) > quality(b); });
   for (const Fit& c : coarse) {
     if (fits.size() >= maxFits) break;
     const Fit fit = refine(points, normals, c.worldFromModel, iterations, 3 * inlierDistance,
