@@ -55,7 +55,13 @@ void verticalText(cv::Mat& img, const std::string& s, cv::Point centre, double s
 }
 
 std::string tickLabel(double v, double step) {
-  const int decimals = step >= 1 ? 0 : std::min(4, int(std::ceil(-std::log10(step) - 1e-9)));
+  // As many decimals as the step needs (0.25 needs two), at most four.
+  int decimals = 0;
+  while (decimals < 4) {
+    const double scaled = step * std::pow(10.0, decimals);
+    if (std::abs(scaled - std::round(scaled)) < 1e-6 * std::max(1.0, scaled)) break;
+    ++decimals;
+  }
   return formatText("%.*f", decimals, v);
 }
 

@@ -28,34 +28,84 @@ Eigen::Vector3f unitOrNan(const Eigen::Vector3f& n) {
 }
 
 /// Sorts (key, index) pairs by key, stable: an LSD radix sort over the bits the keys use, several
-/// times faster than std::sort for the half a million points of a frame.
-void sortByKey(std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed) {
+/// times faster than std::sort for the half a million points of a frame. Each pass counts and
+/// scatters contiguous chunks on `threads` threads; chunk order keeps it stable and the result
+/// independent of the thread count.
+void sortByKey(std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed, int threads) {
   if (keyed.size() < 2) return;
   std::uint64_t used = 0;
   for (const auto& k : keyed) used |= k.first ^ keyed.front().first;
   constexpr int kDigit = 11;
   constexpr std::size_t kBuckets = std::size_t{1} << kDigit;
+  const int chunks = std::max(1, std::min(threads, static_cast<int>(keyed.size() / 65536) + 1));
   std::vector<std::pair<std::uint64_t, std::uint32_t>> buffer(keyed.size());
-  std::vector<std::size_t> count(kBuckets);
+  std::vector<std::vector<std::size_t>> count(chunks, std::vector<std::size_t>(kBuckets));
+  const auto chunkBegin = [&](int c) { return keyed.size() * c / chunks; };
   for (int shift = 0; shift < 64 && (used >> shift) != 0; shift += kDigit) {
-    std::fill(count.begin(), count.end(), 0);
-    for (const auto& k : keyed) ++count[(k.first >> shift) & (kBuckets - 1)];
-    std::size_t total = 0;
-    for (auto& c : count) total += std::exchange(c, total);
-    for (const auto& k : keyed) buffer[count[(k.first >> shift) & (kBuckets - 1)]++] = k;
+#pragma omp parallel for num_threads(chunks) schedule(static, 1)
+    for (int c = 0; c < chunks; ++c) {
+      auto& mine = count[c];
+      std::fill(mine.begin(), mine.end(), 0);
+      for (std::size_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i)
+        ++mine[(keyed[i].first >> shift) & (kBuckets - 1)];
+    }
+    std::size_t total = 0;  // bucket-major, chunk-minor offsets
+    for (std::size_t b = 0; b < kBuckets; ++b)
+      for (int c = 0; c < chunks; ++c) total += std::exchange(count[c][b], total);
+#pragma omp parallel for num_threads(chunks) schedule(static, 1)
+    for (int c = 0; c < chunks; ++c) {
+      auto& mine = count[c];
+      for (std::size_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i)
+        buffer[mine[(keyed[i].first >> shift) & (kBuckets - 1)]++] = keyed[i];
+    }
     keyed.swap(buffer);
   }
+}
+
+/// Voxel keys of `points`: cell coordinates from the lowest cell, packed densely, so the radix
+/// sort needs few passes (the packing keeps the lexicographic x, y, z order).
+std::vector<std::pair<std::uint64_t, std::uint32_t>> voxelKeys(
+    const std::vector<Eigen::Vector3f>& points, float inv, int threads) {
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+  if (points.empty()) return keyed;
+  auto cellOf = [inv](const Eigen::Vector3f& p) -> Eigen::Vector3i {
+    return (p * inv).array().floor().cast<int>();
+  };
+  Eigen::Vector3f lo = points.front(), hi = points.front();
+  for (const auto& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Eigen::Vector3i first = cellOf(lo), span = cellOf(hi) - first;
+  auto bits = [](int range) {
+    int b = 0;
+    while (b < 31 && (1 << b) <= range) ++b;
+    return b;
+  };
+  const int by = bits(span.y()), bz = bits(span.z());
+  if (bits(span.x()) + by + bz > 63) {  // beyond any camera's range: the sparse key still works
+    for (std::uint32_t i = 0; i < points.size(); ++i) keyed[i] = {voxelKey(points[i], inv), i};
+    return keyed;
+  }
+#pragma omp parallel for num_threads(std::max(1, threads)) schedule(static)
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3i c = cellOf(points[i]) - first;
+    keyed[i] = {(static_cast<std::uint64_t>(c.x()) << (by + bz)) |
+                    (static_cast<std::uint64_t>(c.y()) << bz) | static_cast<std::uint64_t>(c.z()),
+                static_cast<std::uint32_t>(i)};
+  }
+  return keyed;
 }
 
 }  // namespace
 
 OrientedPoints voxelDownsample(const std::vector<Eigen::Vector3f>& points,
-                               const std::vector<Eigen::Vector3f>& normals, double spacing) {
+                               const std::vector<Eigen::Vector3f>& normals, double spacing,
+                               int threads) {
   const bool withNormals = normals.size() == points.size();
   const float inv = static_cast<float>(1.0 / spacing);
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
-  for (std::uint32_t i = 0; i < points.size(); ++i) keyed[i] = {voxelKey(points[i], inv), i};
-  sortByKey(keyed);
+  auto keyed = voxelKeys(points, inv, threads);
+  sortByKey(keyed, threads);
   OrientedPoints out;
   for (std::size_t i = 0; i < keyed.size();) {
     Eigen::Vector3f sum = Eigen::Vector3f::Zero(), nsum = Eigen::Vector3f::Zero();
@@ -137,7 +187,7 @@ Result<Scene> prepareScene(const Frame& frame, const SceneOptions& options, std:
   scene.pointsInRoi = pts.size();
   if (pts.empty()) return scene;
 
-  scene.fine = voxelDownsample(pts, nrm, options.fineSpacing);
+  scene.fine = voxelDownsample(pts, nrm, options.fineSpacing, options.threads);
   pts.clear();
   pts.shrink_to_fit();
   // Estimate normals where none were stored (or a stored one was unusable).
@@ -169,7 +219,8 @@ Result<Scene> prepareScene(const Frame& frame, const SceneOptions& options, std:
   scene.fine.points.resize(w);
   scene.fine.normals.resize(w);
   if (stop.stop_requested()) return fail(ErrorCode::Aborted, "localization stopped");
-  scene.coarse = voxelDownsample(scene.fine.points, scene.fine.normals, options.coarseSpacing);
+  scene.coarse =
+      voxelDownsample(scene.fine.points, scene.fine.normals, options.coarseSpacing, options.threads);
   std::size_t c = 0;
   for (std::size_t i = 0; i < scene.coarse.size(); ++i) {
     if (!scene.coarse.normals[i].allFinite()) continue;

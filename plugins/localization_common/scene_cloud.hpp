@@ -29,7 +29,7 @@ struct SceneOptions {
   double coarseSpacing = 0.007;  ///< m: voxel edge of the coarse cloud (voting)
   double normalRadius = 0.004;   ///< m: neighbourhood for estimated normals
   std::optional<Roi> roi;        ///< crop; none = every valid point
-  int threads = 1;               ///< for the normals
+  int threads = 1;               ///< for the voxel grids and the normals
 };
 
 /// The prepared scene.
@@ -44,9 +44,11 @@ struct Scene {
 /// error: there is nothing to find in it.
 Result<Scene> prepareScene(const Frame& frame, const SceneOptions& options, std::stop_token stop);
 
-/// Voxel average of oriented points (normals averaged and renormalised when given).
+/// Voxel average of oriented points (normals averaged and renormalised when given), voxels in
+/// (x, y, z) order whatever the thread count.
 OrientedPoints voxelDownsample(const std::vector<Eigen::Vector3f>& points,
-                               const std::vector<Eigen::Vector3f>& normals, double spacing);
+                               const std::vector<Eigen::Vector3f>& normals, double spacing,
+                               int threads = 1);
 
 /// Unit normals by PCA over neighbours within `radius`, turned towards `viewpoint`, on `threads`
 /// threads.
