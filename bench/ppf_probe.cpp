@@ -67,12 +67,16 @@ int main(int argc, char** argv) {
   for (const auto& t : truth) detectable += t.visibleFraction >= 0.5;
   std::printf("ground truth: %zu parts, %d at least 50%% visible\n", truth.size(), detectable);
   const Pose cameraFromWorld = frame->worldFromCamera.inverse();
+  // MSSD of a camera-frame pose to ground-truth part g.
+  auto errorTo = [&](const Pose& cameraFromModel, std::size_t g) {
+    return cli::evaluation::mssd(frame->worldFromCamera * cameraFromModel, truth[g].pose,
+                                 dataset->model);
+  };
   auto nearest = [&](const Pose& cameraFromModel, double& mssd, double& visible) {
     mssd = 1e9;
     int best = -1;
     for (std::size_t g = 0; g < truth.size(); ++g) {
-      const double e = cli::evaluation::mssd(frame->worldFromCamera * cameraFromModel,
-                                             truth[g].pose, dataset->model);
+      const double e = errorTo(cameraFromModel, g);
       if (e < mssd) mssd = e, best = static_cast<int>(g), visible = truth[g].visibleFraction;
     }
     return best;
@@ -111,10 +115,7 @@ int main(int argc, char** argv) {
               "best refined mm stage support\n", threshold * 1000);
   for (std::size_t g = 0; g < truth.size(); ++g) {
     if (truth[g].visibleFraction < 0.5) continue;
-    auto error = [&](const Pose& cameraFromModel) {
-      return cli::evaluation::mssd(frame->worldFromCamera * cameraFromModel, truth[g].pose,
-                                   dataset->model);
-    };
+    auto error = [&](const Pose& cameraFromModel) { return errorTo(cameraFromModel, g); };
     bool found = false;
     for (const auto& d : *detections) found = found || error(d.cameraFromModel) < threshold;
     double bestVoted = 1e9, bestRefined = 1e9;

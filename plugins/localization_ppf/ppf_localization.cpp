@@ -9,7 +9,6 @@
 #include "engine/cell/cell.hpp"
 #include "engine/core/guarded.hpp"
 #include "plugins/localization_common/icp.hpp"
-#include "plugins/localization_common/plausibility.hpp"
 #include "plugins/localization_common/point_grid.hpp"
 #include "plugins/localization_common/scene_cloud.hpp"
 #include "plugins/localization_common/verification.hpp"
@@ -242,7 +241,8 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
   in.verify.inlierDistance = s_.inlierDistance;
   in.verify.freeSpaceDistance = s_.freeSpaceDistance;
   in.icp = s_.icpIterations > 0;
-  in.coarseIcp.iterations = std::max(1, static_cast<int>(std::lround(s_.icpIterations * 2.0 / 3)));
+  in.coarseIcp.iterations =
+      std::max(1, static_cast<int>(std::lround(s_.icpIterations * 2.0 / 3)));
   in.coarseIcp.maxDistance = so.coarseSpacing;
   in.coarseIcp.minDistance = 0.5 * so.coarseSpacing;
   in.fineIcp.iterations = std::max(1, s_.icpIterations - in.coarseIcp.iterations);

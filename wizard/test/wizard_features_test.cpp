@@ -59,12 +59,8 @@ class WizardFeaturesTest : public QObject {
 
   void toolIsDrawnAtEachGraspPoint() {
     wizard::WizardWindow w(registry_);
-    w.setInteractive(false);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.openFile(demo_));
-    auto* grasps = w.page<wizard::GraspPage>();
-    QVERIFY(w.goTo(indexOf(w, grasps)));
+    auto* grasps = openDemoAt<wizard::GraspPage>(w);
+    QVERIFY(grasps);
     grasps->table()->selectRow(1);
     QTest::qWait(20);
     const auto& cell = w.document().cell();
@@ -119,11 +115,8 @@ class WizardFeaturesTest : public QObject {
 
   void choosingABundledToolWritesTheCellTool() {
     wizard::WizardWindow w(registry_);
-    w.setInteractive(false);
-    w.show();
-    QVERIFY(w.openFile(demo_));
-    auto* page = w.page<wizard::ToolPage>();
-    QVERIFY(w.goTo(indexOf(w, page)));
+    auto* page = openDemoAt<wizard::ToolPage>(w);
+    QVERIFY(page);
     QCOMPARE(page->toolBox()->currentData().toString(), QString("vacuum_rod"));  // the demo's
     const int magnet = page->toolBox()->findData(QString("magnet_gripper"));
     QVERIFY(magnet > 0);
@@ -151,12 +144,8 @@ class WizardFeaturesTest : public QObject {
 
   void draggingTheTcpFrameSolvesIk() {
     wizard::WizardWindow w(registry_);
-    w.setInteractive(false);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.openFile(demo_));
-    auto* poses = w.page<wizard::PosesPage>();
-    QVERIFY(w.goTo(indexOf(w, poses)));
+    auto* poses = openDemoAt<wizard::PosesPage>(w);
+    QVERIFY(poses);
     auto* view = w.scene()->view();
     auto* handle = w.scene()->tcpHandle();
     QVERIFY(handle->isVisible());
@@ -211,12 +200,8 @@ class WizardFeaturesTest : public QObject {
 
   void clickThroughAMarkerHitsThePart() {
     wizard::WizardWindow w(registry_);
-    w.setInteractive(false);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.openFile(demo_));
-    auto* grasps = w.page<wizard::GraspPage>();
-    QVERIFY(w.goTo(indexOf(w, grasps)));
+    auto* grasps = openDemoAt<wizard::GraspPage>(w);
+    QVERIFY(grasps);
     grasps->table()->selectRow(0);
     const cell::GraspPoint first = w.document().cell().part.graspPoints.front();
     // Look obliquely at the middle of the first grasp point's approach line, which stands above
@@ -243,6 +228,16 @@ class WizardFeaturesTest : public QObject {
   }
 
  private:
+  /// Shows `w` with the demo archive open at its page of type P; null when a step fails.
+  template <class P>
+  P* openDemoAt(wizard::WizardWindow& w) {
+    w.setInteractive(false);
+    w.show();
+    if (!QTest::qWaitForWindowExposed(&w) || !w.openFile(demo_)) return nullptr;
+    auto* page = w.page<P>();
+    return page && w.goTo(indexOf(w, page)) ? page : nullptr;
+  }
+
   static int indexOf(wizard::WizardWindow& w, wizard::Page* page) {
     for (int i = 0; i < w.pageCount(); ++i)
       if (w.page(i) == page) return i;

@@ -9,6 +9,7 @@
 
 #include "engine/cell/cell_json.hpp"
 #include "engine/sim/simulated_cell.hpp"
+#include "plugins/localization_common/model_cloud.hpp"
 #include "plugins/capture_virtual/virtual_capture.hpp"
 
 namespace pdk::plugins::localization_ppf::test {
@@ -45,6 +46,13 @@ inline Frame render(int parts, std::int64_t seed, double noise = 0.0) {
   auto frame = camera.capture3D({});
   EXPECT_TRUE(frame.has_value()) << (frame ? "" : frame.error().describe());
   return frame ? std::move(*frame) : Frame{};
+}
+
+/// Position (m) and rotation (rad) error over the demo part's 2-fold symmetry about model z.
+inline std::pair<double, double> poseError(const Pose& found, const Pose& truth) {
+  const auto symmetries = localization_common::symmetryTransforms(demoCell().part.symmetry);
+  const auto [angle, dist] = localization_common::symmetricPoseDistance(found, truth, symmetries);
+  return {dist, angle};
 }
 
 }  // namespace pdk::plugins::localization_ppf::test

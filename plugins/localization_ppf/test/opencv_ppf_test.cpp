@@ -17,6 +17,7 @@ namespace {
 
 using test::demoCell;
 using test::demoContext;
+using test::poseError;
 using test::render;
 
 /// One detector shared by the tests, which ctest runs in one process. The model is sampled at
@@ -33,13 +34,6 @@ OpenCvPpfLocalization& detector() {
     return d;
   }();
   return *ocv;
-}
-
-/// Position (m) and rotation (rad) error over the part's 2-fold symmetry about model z.
-std::pair<double, double> poseError(const Pose& found, const Pose& truth) {
-  const auto symmetries = localization_common::symmetryTransforms(demoCell().part.symmetry);
-  const auto [angle, dist] = localization_common::symmetricPoseDistance(found, truth, symmetries);
-  return {dist, angle};
 }
 
 // Disabled: the accuracy PPFLocalization reaches is out of this detector's reach on the hat

@@ -17,6 +17,7 @@ namespace {
 
 using test::demoCell;
 using test::demoContext;
+using test::poseError;
 using test::render;
 
 PpfLocalization configured(nlohmann::json params = nlohmann::json::object()) {
@@ -26,13 +27,6 @@ PpfLocalization configured(nlohmann::json params = nlohmann::json::object()) {
   const auto status = ppf.configure(full, demoContext());
   EXPECT_TRUE(status.has_value()) << (status ? "" : status.error().describe());
   return ppf;
-}
-
-/// Position (m) and rotation (rad) error over the part's 2-fold symmetry.
-std::pair<double, double> poseError(const Pose& found, const Pose& truth) {
-  const auto symmetries = localization_common::symmetryTransforms(demoCell().part.symmetry);
-  const auto [angle, dist] = localization_common::symmetricPoseDistance(found, truth, symmetries);
-  return {dist, angle};
 }
 
 TEST(PpfLocalization, FindsASinglePartWithin2MillimetresAndOneDegree) {
