@@ -39,14 +39,21 @@ void printCycle(const pipeline::CycleReport& r) {
             << ", grasping " << fixed(r.compute.grasping, 3) << ", planning "
             << fixed(r.compute.planning, 3) << ") | " << r.posesFound << " poses";
   if (r.outcome != pipeline::CycleOutcome::Picked && !r.message.empty()) std::cout << " | " << r.message;
+  if (r.wrongPick) std::cout << " | WRONG PICK: " << r.truth;
   std::cout << std::endl;  // a line per cycle as it ends, also when piped to a log
 }
 
 void printSummary(const pipeline::RunReport& run) {
   const double cycleTime = run.totalCycleSeconds();
   std::cout << "summary: " << run.picks << " picked, " << run.failedCycles << " failed cycles, "
-            << run.agitations << " bin shakes, " << run.cycles.size() << " cycles, " << (run.binEmpty ? "bin empty" : "bin not empty")
-            << "\n         cell time " << fixed(cycleTime) << " s";
+            << run.agitations << " bin shakes, " << run.cycles.size() << " cycles, "
+            << (run.binEmpty ? "bin empty" : "bin not empty");
+  if (run.unrecognisedCycles > 0) std::cout << ", " << run.unrecognisedCycles << " with parts not recognised";
+  // Simulated cells know the truth: what is left in the bin and which picks were wrong.
+  if (run.partsLeft)
+    std::cout << "\n         truth: " << *run.partsLeft << " part(s) left in the bin, " << run.wrongPicks
+              << " wrong pick(s)";
+  std::cout << "\n         cell time " << fixed(cycleTime) << " s";
   if (run.picks > 0)
     std::cout << " (" << fixed(cycleTime / run.picks) << " s per pick, "
               << fixed(3600.0 * run.picks / cycleTime, 0) << " picks/h)";

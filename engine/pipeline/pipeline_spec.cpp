@@ -14,7 +14,7 @@ std::vector<ActionStep> standardSteps() {
           {"pick", StepTarget::Pick, MotionType::Linear, StepTool::Grip},
           {"post-pick", StepTarget::PostPick, MotionType::Linear, StepTool::None},
           {"lift", StepTarget::AbovePick, MotionType::Linear, StepTool::None},
-          {"drop", StepTarget::Drop, MotionType::Free, StepTool::Release},
+          {"drop", StepTarget::Drop, MotionType::Free, StepTool::Release, true},
           {"home", StepTarget::Home, MotionType::Free, StepTool::None}};
 }
 
@@ -50,6 +50,15 @@ std::string_view toString(StepTool tool) {
 
 std::string_view toString(MotionType motion) {
   return motion == MotionType::Free ? "free" : "linear";
+}
+
+std::string_view toString(UnrecognisedAction action) {
+  switch (action) {
+    case UnrecognisedAction::Shake: return "shake";
+    case UnrecognisedAction::CaptureAgain: return "capture_again";
+    case UnrecognisedAction::Stop: return "stop";
+  }
+  return "stop";
 }
 
 namespace {
@@ -117,6 +126,7 @@ Result<PipelineSpec> pipelineFromJson(const Json& json) {
       step.name = s.optional("name").string(std::string(toString(step.target)));
       step.motion = enumFrom(s.optional("motion"), motions, MotionType::Free);
       step.tool = enumFrom(s.optional("tool"), tools, StepTool::None);
+      step.viewClear = s.optional("view_clear").boolean(false);
       spec.steps.push_back(step);
     }
   }
@@ -128,6 +138,7 @@ Result<PipelineSpec> pipelineFromJson(const Json& json) {
   spec.cycle.planningBudgetMs = cycle.optional("planning_budget_ms").integer(2000);
   spec.cycle.binClearance = cycle.optional("bin_clearance").number(0.15);
   spec.cycle.seed = static_cast<std::uint64_t>(cycle.optional("seed").integer(1));
+  spec.cycle.captureAhead = cycle.optional("capture_ahead").boolean(false);
   auto recovery = root.optional("recovery");
   if (recovery.has("agitate_bin")) {
     auto a = recovery.at("agitate_bin");
@@ -136,6 +147,16 @@ Result<PipelineSpec> pipelineFromJson(const Json& json) {
     agitation.pulseSeconds = a.optional("pulse_seconds").number(agitation.pulseSeconds);
     agitation.maxAttempts = a.optional("max_attempts").integer(agitation.maxAttempts);
     spec.agitation = agitation;
+  }
+  spec.unrecognised.action =
+      spec.agitation ? UnrecognisedAction::Shake : UnrecognisedAction::CaptureAgain;
+  if (recovery.has("unrecognised_parts")) {
+    auto u = recovery.at("unrecognised_parts");
+    constexpr std::array actions{UnrecognisedAction::Shake, UnrecognisedAction::CaptureAgain,
+                                 UnrecognisedAction::Stop};
+    spec.unrecognised.action = enumFrom(u.optional("action"), actions, spec.unrecognised.action);
+    spec.unrecognised.maxAttempts = u.optional("max_attempts").integer(spec.unrecognised.maxAttempts);
+    spec.unrecognised.minAreaCm2 = u.optional("min_area_cm2").number(spec.unrecognised.minAreaCm2);
   }
 
   if (auto status = root.status(); !status) return std::unexpected(status.error());
@@ -147,11 +168,14 @@ Json toJson(const PipelineSpec& spec) {
   for (const auto& [type, binding] : spec.services)
     services[std::string(toKey(type))] = {{"plugin", binding.plugin}, {"params", binding.params}};
   Json steps = Json::array();
-  for (const auto& s : spec.steps)
-    steps.push_back({{"name", s.name},
-                     {"target", std::string(toString(s.target))},
-                     {"motion", std::string(toString(s.motion))},
-                     {"tool", std::string(toString(s.tool))}});
+  for (const auto& s : spec.steps) {
+    Json step{{"name", s.name},
+              {"target", std::string(toString(s.target))},
+              {"motion", std::string(toString(s.motion))},
+              {"tool", std::string(toString(s.tool))}};
+    if (s.viewClear) step["view_clear"] = true;
+    steps.push_back(step);
+  }
   Json out{{"format", kPipelineFormat},
            {"name", spec.name},
            {"services", services},
@@ -162,12 +186,17 @@ Json toJson(const PipelineSpec& spec) {
              {"speed_override", spec.cycle.speedOverride},
              {"planning_budget_ms", spec.cycle.planningBudgetMs},
              {"bin_clearance", spec.cycle.binClearance},
-             {"seed", spec.cycle.seed}}}};
+             {"seed", spec.cycle.seed},
+             {"capture_ahead", spec.cycle.captureAhead}}}};
   if (spec.agitation)
     out["recovery"] = {{"agitate_bin",
                         {{"output", spec.agitation->output},
                          {"pulse_seconds", spec.agitation->pulseSeconds},
                          {"max_attempts", spec.agitation->maxAttempts}}}};
+  out["recovery"]["unrecognised_parts"] = {
+      {"action", std::string(toString(spec.unrecognised.action))},
+      {"max_attempts", spec.unrecognised.maxAttempts},
+      {"min_area_cm2", spec.unrecognised.minAreaCm2}};
   return out;
 }
 

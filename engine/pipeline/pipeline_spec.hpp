@@ -43,6 +43,10 @@ struct ActionStep {
   StepTarget target = StepTarget::Home;
   MotionType motion = MotionType::Free;
   StepTool tool = StepTool::None;
+  /// Once this step's motion ends the robot is out of the camera's view: with
+  /// cycle.capture_ahead the next cycle's capture and localization start then, behind the rest
+  /// of the cycle's motion.
+  bool viewClear = false;
 };
 
 /// Cycle-level settings.
@@ -53,6 +57,9 @@ struct CycleSettings {
   int planningBudgetMs = 2000;      ///< per motion
   double binClearance = 0.15;       ///< m above the bin's rim for the above-pick pose
   std::uint64_t seed = 1;           ///< for every random choice of virtual services
+  /// Capture and localize the next frame while the robot finishes the cycle out of the camera's
+  /// view (from the end of the step marked view_clear), so that perception hides behind motion.
+  bool captureAhead = false;
 };
 
 /// What the cell does when parts are found but none has a grasp left: it shakes the bin (a
@@ -64,6 +71,20 @@ struct BinAgitation {
   int maxAttempts = 3;                  ///< shakes in a row without a pick before the run ends
 };
 
+/// What the cell does when localization finds no part but the bin floor check sees parts (or
+/// cannot see the bin at all): such a frame never ends a run as "bin empty".
+enum class UnrecognisedAction {
+  Shake,         ///< shake the bin (recovery.agitate_bin) and capture again
+  CaptureAgain,  ///< capture and localize again as the pile is
+  Stop           ///< stop for the operator at once
+};
+
+struct UnrecognisedParts {
+  UnrecognisedAction action = UnrecognisedAction::CaptureAgain;
+  int maxAttempts = 2;  ///< such cycles in a row before the run stops for the operator
+  double minAreaCm2 = 4;  ///< raised surface in the bin that means "not empty"
+};
+
 /// The whole pipeline description.
 struct PipelineSpec {
   std::string name;
@@ -71,15 +92,19 @@ struct PipelineSpec {
   std::vector<ActionStep> steps;
   CycleSettings cycle;
   std::optional<BinAgitation> agitation;  ///< "recovery.agitate_bin"; none: the run ends
+  /// "recovery.unrecognised_parts"; when absent the action is shake with agitate_bin set, else
+  /// capture again.
+  UnrecognisedParts unrecognised;
 };
 
 /// The standard cycle: home, above-pick, pre-pick, pick (grip), post-pick, above-pick (lift out
-/// of the bin), drop (release), home.
+/// of the bin), drop (release; the view is clear once the robot is over the drop), home.
 std::vector<ActionStep> standardSteps();
 
 std::string_view toString(StepTarget target);
 std::string_view toString(StepTool tool);
 std::string_view toString(MotionType motion);
+std::string_view toString(UnrecognisedAction action);
 
 /// Parses pipeline.json; the error names the dotted path of the first bad field.
 Result<PipelineSpec> pipelineFromJson(const nlohmann::json& json);

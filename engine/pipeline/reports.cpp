@@ -6,6 +6,7 @@ std::string_view toString(CycleOutcome outcome) {
   switch (outcome) {
     case CycleOutcome::Picked: return "picked";
     case CycleOutcome::BinEmpty: return "bin_empty";
+    case CycleOutcome::PartsUnrecognised: return "parts_unrecognised";
     case CycleOutcome::NoGrasp: return "no_grasp";
     case CycleOutcome::PickFailed: return "pick_failed";
     case CycleOutcome::Aborted: return "aborted";
@@ -38,6 +39,10 @@ nlohmann::json toJson(const CycleReport& r) {
           {"tool_seconds", r.toolSeconds},
           {"agitation_seconds", r.agitationSeconds},
           {"agitated", r.agitated},
+          {"captured_ahead", r.capturedAhead},
+          {"hidden_perception_seconds", r.hiddenPerceptionSeconds},
+          {"wrong_pick", r.wrongPick},
+          {"truth", r.judged ? nlohmann::json(r.truth) : nlohmann::json()},
           {"compute_seconds",
            {{"capture", r.compute.capture},
             {"localization", r.compute.localization},
@@ -53,6 +58,9 @@ nlohmann::json toJson(const RunReport& r) {
   return {{"picks", r.picks},
           {"failed_cycles", r.failedCycles},
           {"bin_agitations", r.agitations},
+          {"unrecognised_cycles", r.unrecognisedCycles},
+          {"wrong_picks", r.wrongPicks},
+          {"parts_left", r.partsLeft ? nlohmann::json(*r.partsLeft) : nlohmann::json()},
           {"bin_empty", r.binEmpty},
           {"end_reason", r.endReason},
           {"total_cycle_seconds", r.totalCycleSeconds()},

@@ -2,6 +2,7 @@
 // What a cycle and a run report: the figures `pdk run` prints and writes as JSON.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,10 @@ namespace pdk::pipeline {
 /// How a cycle ended.
 enum class CycleOutcome {
   Picked,      ///< a part was picked and dropped
-  BinEmpty,    ///< localization found no part
+  BinEmpty,    ///< localization found no part and the bin floor check saw none
+  /// Localization found no part, but the frame shows surface standing in the bin (or shows no
+  /// point of the bin at all): never "bin empty"; the recovery policy decides what follows.
+  PartsUnrecognised,
   NoGrasp,     ///< parts were found but no grasp could be planned
   PickFailed,  ///< the gripper got no part or lost it; the cell can go on
   Aborted,     ///< stopped or emergency-stopped
@@ -39,10 +43,20 @@ struct CycleReport {
   double toolSeconds = 0;         ///< gripper time (cell clock)
   double agitationSeconds = 0;    ///< bin vibrator time after a cycle without grasps (cell clock)
   bool agitated = false;          ///< the bin was shaken at the end of this cycle
+  /// Simulated cells: the pick was judged against the frame's ground truth (`truth` says how).
+  bool judged = false;
+  bool wrongPick = false;  ///< gripped a part far from the localized pose, or a grip on no part
+  std::string truth;       ///< the verdict in words; empty when not judged
   StageTimes compute;             ///< wall-clock compute
-  /// Cycle time on the cell clock: sensor + compute + motion + tool + agitation (in sequence).
+  /// Capture ahead: the share of this cycle's sensor, capture and localization time that ran
+  /// while the previous cycle's robot finished out of the camera's view (cell clock).
+  double hiddenPerceptionSeconds = 0;
+  bool capturedAhead = false;  ///< the frame was captured during the previous cycle
+  /// Cycle time on the cell clock: sensor + compute + motion + tool + agitation (in sequence),
+  /// less the perception that ran behind the previous cycle's motion.
   double cycleSeconds() const {
-    return acquisitionSeconds + compute.total() + motionSeconds + toolSeconds + agitationSeconds;
+    return acquisitionSeconds + compute.total() + motionSeconds + toolSeconds + agitationSeconds -
+           hiddenPerceptionSeconds;
   }
   std::string message;
 };
@@ -53,6 +67,10 @@ struct RunReport {
   int picks = 0;
   int failedCycles = 0;  ///< cycles without a pick that did not end in a bin shake
   int agitations = 0;    ///< cycles that ended in a bin shake
+  int unrecognisedCycles = 0;  ///< cycles whose frame showed parts the localizer did not find
+  int wrongPicks = 0;    ///< simulated cells: picks the ground truth shows were wrong
+  /// Simulated cells: parts still in the bin when the run ended (nullopt with real hardware).
+  std::optional<int> partsLeft;
   bool binEmpty = false;
   std::string endReason;
   double totalCycleSeconds() const;

@@ -1,9 +1,11 @@
 #include "engine/pipeline/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
 #include "engine/core/text.hpp"
+#include "engine/perception/bin_floor.hpp"
 #include "engine/pipeline/validation.hpp"
 #include "engine/robot/urdf_loader.hpp"
 
@@ -12,6 +14,9 @@ namespace pdk::pipeline {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// Set on the thread of a capture ahead, whose log lines wait for the worker.
+thread_local bool onCaptureAheadThread = false;
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -51,6 +56,10 @@ struct PipelineRunner::PlannedStep {
 
 struct PipelineRunner::CycleContext {
   CycleReport report;
+  /// Poses localized ahead on this cycle's frame (capture ahead), consumed by localize().
+  std::optional<Result<std::vector<ObjectPose>>> aheadPoses;
+  double aheadLocalizationSeconds = 0;
+  double viewClearedAt = -1;  ///< motion + tool seconds of this cycle when the view cleared
   std::shared_ptr<const Frame> frame;
   PointCloud worldCloud;
   std::vector<ObjectPose> poses;
@@ -61,7 +70,11 @@ struct PipelineRunner::CycleContext {
 PipelineRunner::PipelineRunner(std::shared_ptr<const plugin::Registry> registry)
     : registry_(std::move(registry)) {}
 
-PipelineRunner::~PipelineRunner() { disconnect(); }
+PipelineRunner::~PipelineRunner() {
+  stopSource_.request_stop();
+  discardCaptureAhead();
+  disconnect();
+}
 
 void PipelineRunner::addObserver(EventObserver observer) { observers_.push_back(std::move(observer)); }
 
@@ -90,6 +103,12 @@ void PipelineRunner::setActivity(Activity activity) {
 }
 
 void PipelineRunner::log(LogLevel level, const std::string& message) {
+  // Observers run on the worker: lines from the capture-ahead thread wait for it.
+  if (onCaptureAheadThread) {
+    std::lock_guard lock(deferredMutex_);
+    deferredLogs_.emplace_back(level, message);
+    return;
+  }
   Event e;
   e.type = EventType::Log;
   e.message = (level == LogLevel::Warning ? "warning: " : level == LogLevel::Error ? "error: " : "") + message;
@@ -100,6 +119,7 @@ Status PipelineRunner::load(const cell::Cell& cell, const PipelineSpec& spec,
                             const std::filesystem::path& dataDir) {
   if (state_ == CycleState::Running || state_ == CycleState::Paused)
     return fail(ErrorCode::InvalidInput, "cannot load a pipeline while one is running; stop it first");
+  discardCaptureAhead();
   disconnect();
   loaded_ = false;
   services_.clear();
@@ -159,10 +179,18 @@ Status PipelineRunner::load(const cell::Cell& cell, const PipelineSpec& spec,
                       cast(gripper_, ServiceType::GripperControl)})
     if (!status) return status;
 
+  truth_.reset();
+  if (!cell_.part.mesh.empty()) {
+    // Only frames with ground truth (simulated cells) are judged; a real cell never needs it.
+    if (auto truth = PickTruth::fromCell(cell_, dataDir)) truth_ = std::move(*truth);
+    else log(LogLevel::Info, "picks are not judged against ground truth: " + truth.error().message);
+  }
+
   avoid_.clear();
   cycle_ = 0;
   consecutiveFailures_ = 0;
   agitationsWithoutPick_ = 0;
+  unrecognisedInARow_ = 0;
   clock_ = 0;
   loaded_ = true;
   setState(CycleState::Idle);
@@ -184,6 +212,7 @@ Status PipelineRunner::connect() {
 }
 
 void PipelineRunner::disconnect() {
+  discardCaptureAhead();
   if (!connected_) return;
   for (auto it = services_.rbegin(); it != services_.rend(); ++it) (*it)->disconnect();
   connected_ = false;
@@ -227,9 +256,11 @@ void PipelineRunner::emergencyStop() {
 Status PipelineRunner::reset() {
   if (state_ == CycleState::Running || state_ == CycleState::Paused)
     return fail(ErrorCode::InvalidInput, "the cell is running; stop it before a reset");
+  discardCaptureAhead();  // stopped by the fault's stop token or not, it belongs to the old run
   stopSource_ = std::stop_source();
   stopRequested_ = false;
   consecutiveFailures_ = 0;
+  unrecognisedInARow_ = 0;
   // A stop or fault can leave the tool holding a part (halt keeps vacuum, magnet and jaws in
   // their safe, holding state). The next cycle's grip needs an empty tool, so the operator's
   // reset releases it where the robot stands, and says so.
@@ -278,23 +309,72 @@ void PipelineRunner::fault(CycleReport& report, const Error& error, const std::s
   emit(std::move(e));
 }
 
-bool PipelineRunner::perceive(CycleContext& ctx) {
-  setActivity(Activity::Capturing);
-  const auto start = Clock::now();
-  auto frame = capture3d_->capture3D(stopSource_.get_token());
+Result<Frame> PipelineRunner::captureFrame(std::stop_token stop) {
+  auto frame = capture3d_->capture3D(stop);
   if (!frame && frame.error().code == ErrorCode::Timeout) {
     log(LogLevel::Warning, "capture timed out, retrying once: " + frame.error().message);
-    frame = capture3d_->capture3D(stopSource_.get_token());
+    frame = capture3d_->capture3D(stop);
   }
   if (frame && capture2d_ && capture2d_.get() != dynamic_cast<Capture2D*>(capture3d_.get())) {
-    auto image = capture2d_->capture2D(stopSource_.get_token());
-    if (!image) frame = std::unexpected(image.error());
-    else {
-      frame->gray = std::move(image->gray);
-      frame->acquisitionSeconds += image->acquisitionSeconds;
+    auto image = capture2d_->capture2D(stop);
+    if (!image) return std::unexpected(image.error());
+    frame->gray = std::move(image->gray);
+    frame->acquisitionSeconds += image->acquisitionSeconds;
+  }
+  return frame;
+}
+
+void PipelineRunner::startCaptureAhead() {
+  discardCaptureAhead();
+  ahead_ = std::async(std::launch::async, [this, stop = stopSource_.get_token()] {
+    onCaptureAheadThread = true;
+    AheadPerception ahead;
+    auto start = Clock::now();
+    ahead.frame = captureFrame(stop);
+    ahead.captureSeconds = secondsSince(start);
+    if (ahead.frame) {
+      start = Clock::now();
+      ahead.poses = localization_->localize(*ahead.frame, stop);
+      ahead.localizationSeconds = secondsSince(start);
+    }
+    return ahead;
+  });
+}
+
+void PipelineRunner::discardCaptureAhead() {
+  if (ahead_.valid()) ahead_.get();
+  flushDeferredLogs();
+}
+
+void PipelineRunner::flushDeferredLogs() {
+  std::vector<std::pair<LogLevel, std::string>> lines;
+  {
+    std::lock_guard lock(deferredMutex_);
+    lines.swap(deferredLogs_);
+  }
+  for (const auto& [level, message] : lines) log(level, message);
+}
+
+bool PipelineRunner::perceive(CycleContext& ctx) {
+  setActivity(Activity::Capturing);
+  Result<Frame> frame = fail(ErrorCode::Internal, "no capture");
+  if (ahead_.valid()) {
+    auto ahead = ahead_.get();
+    flushDeferredLogs();
+    // An ahead capture that a stop cut short is no frame of this cycle: capture anew.
+    if (ahead.frame || ahead.frame.error().code != ErrorCode::Aborted) {
+      frame = std::move(ahead.frame);
+      ctx.report.capturedAhead = true;
+      ctx.report.compute.capture = ahead.captureSeconds;
+      ctx.aheadPoses = std::move(ahead.poses);
+      ctx.aheadLocalizationSeconds = ahead.localizationSeconds;
     }
   }
-  ctx.report.compute.capture = secondsSince(start);
+  if (!ctx.report.capturedAhead) {
+    const auto start = Clock::now();
+    frame = captureFrame(stopSource_.get_token());
+    ctx.report.compute.capture = secondsSince(start);
+  }
   if (!frame) {
     if (frame.error().code == ErrorCode::Aborted) {
       ctx.report.outcome = CycleOutcome::Aborted;
@@ -314,9 +394,19 @@ bool PipelineRunner::perceive(CycleContext& ctx) {
 
 bool PipelineRunner::localize(CycleContext& ctx) {
   setActivity(Activity::Localizing);
-  const auto start = Clock::now();
-  auto poses = localization_->localize(*ctx.frame, stopSource_.get_token());
-  ctx.report.compute.localization = secondsSince(start);
+  Result<std::vector<ObjectPose>> poses;
+  if (ctx.aheadPoses) {
+    poses = std::move(*ctx.aheadPoses);
+    ctx.report.compute.localization = ctx.aheadLocalizationSeconds;
+    // The perception ran while the previous cycle's robot finished out of view.
+    ctx.report.hiddenPerceptionSeconds =
+        std::min(aheadOverlapSeconds_, ctx.report.acquisitionSeconds + ctx.report.compute.capture +
+                                           ctx.report.compute.localization);
+  } else {
+    const auto start = Clock::now();
+    poses = localization_->localize(*ctx.frame, stopSource_.get_token());
+    ctx.report.compute.localization = secondsSince(start);
+  }
   if (!poses) {
     if (poses.error().code == ErrorCode::Aborted) {
       ctx.report.outcome = CycleOutcome::Aborted;
@@ -333,11 +423,67 @@ bool PipelineRunner::localize(CycleContext& ctx) {
   e.frame = ctx.frame;
   emit(std::move(e));
   if (ctx.poses.empty()) {
-    ctx.report.outcome = CycleOutcome::BinEmpty;
-    ctx.report.message = "no part found: the bin is empty";
+    classifyEmptyFrame(ctx);
     return false;
   }
   return true;
+}
+
+void PipelineRunner::classifyEmptyFrame(CycleContext& ctx) {
+  if (!(cell_.bin.innerSize.minCoeff() > 0)) {
+    ctx.report.outcome = CycleOutcome::BinEmpty;
+    ctx.report.message = "no part found (the cell has no bin to check the frame against)";
+    return;
+  }
+  perception::OccupancyOptions options;
+  options.minArea = spec_.unrecognised.minAreaCm2 * 1e-4;
+  const auto occupancy = perception::measureBinOccupancy(*ctx.frame, cell_.bin, options);
+  if (occupancy.measured && !occupancy.occupied) {
+    ctx.report.outcome = CycleOutcome::BinEmpty;
+    ctx.report.message = "no part found and the bin floor is clear: " + occupancy.describe();
+    return;
+  }
+  ctx.report.outcome = CycleOutcome::PartsUnrecognised;
+  ctx.report.message =
+      occupancy.measured
+          ? "parts present but not recognised: the localizer found none, yet " + occupancy.describe()
+          : "parts present or not, the frame cannot tell: " + occupancy.describe() +
+                " (check the camera's exposure and the camera and bin poses)";
+  log(LogLevel::Warning, ctx.report.message);
+}
+
+void PipelineRunner::recoverUnrecognised(CycleReport& report) {
+  const auto& policy = spec_.unrecognised;
+  ++unrecognisedInARow_;
+  const bool attemptsLeft = unrecognisedInARow_ <= policy.maxAttempts;
+  if (attemptsLeft && policy.action == UnrecognisedAction::Shake) agitateBin(report);
+  if (attemptsLeft && policy.action == UnrecognisedAction::CaptureAgain) {
+    report.message += formatText("; capturing again (%d of %d)", unrecognisedInARow_, policy.maxAttempts);
+    return;
+  }
+  if (report.agitated) return;
+  const std::string why =
+      policy.action == UnrecognisedAction::Stop
+          ? "recovery.unrecognised_parts.action is 'stop'"
+          : formatText("%d cycles in a row saw parts that the localizer did not find",
+                       unrecognisedInARow_);
+  fault(report, {ErrorCode::NotFound, report.message + " (" + why + ")"},
+        "Look at the bin: replay the recorded frame to tune the localization, or take the parts "
+        "out by hand, then reset.");
+}
+
+void PipelineRunner::judgePick(CycleContext& ctx, std::optional<std::int64_t> gripped) {
+  if (!truth_) return;
+  const auto localized = std::find_if(ctx.poses.begin(), ctx.poses.end(), [&](const ObjectPose& o) {
+    return o.id == ctx.grasp->objectId;
+  });
+  if (localized == ctx.poses.end()) return;
+  const auto verdict = truth_->judge(*ctx.frame, localized->pose, gripped);
+  if (!verdict) return;
+  ctx.report.judged = true;
+  ctx.report.wrongPick = verdict->wrong;
+  ctx.report.truth = verdict->why;
+  if (verdict->wrong) log(LogLevel::Warning, "wrong pick: " + verdict->why);
 }
 
 Result<std::vector<PipelineRunner::PlannedStep>> PipelineRunner::planSequence(
@@ -489,6 +635,11 @@ bool PipelineRunner::act(CycleContext& ctx) {
       }
     }
 
+    if (step.viewClear && captureAheadActive_ && !stopRequested_ && ctx.viewClearedAt < 0) {
+      ctx.viewClearedAt = ctx.report.motionSeconds + ctx.report.toolSeconds;
+      startCaptureAhead();
+    }
+
     double toolSeconds = 0;
     if (step.tool != StepTool::None) {
       ToolCommand command;
@@ -496,6 +647,7 @@ bool PipelineRunner::act(CycleContext& ctx) {
       auto result = gripper_->command(command, stopSource_.get_token());
       if (!result) {
         if (result.error().code == ErrorCode::LostPart) {
+          if (step.tool == StepTool::Grip) judgePick(ctx, std::nullopt);
           // Nothing was gripped: release to be safe, avoid this part, go on next cycle.
           (void)gripper_->command({ToolAction::Release}, stopSource_.get_token());
           avoid_.insert(objectId);
@@ -513,6 +665,10 @@ bool PipelineRunner::act(CycleContext& ctx) {
       }
       toolSeconds = result->durationSeconds;
       carrying = step.tool == StepTool::Grip;
+      if (carrying)
+        judgePick(ctx, result->state.holding && result->state.heldObjectId >= 0
+                           ? std::optional<std::int64_t>(result->state.heldObjectId)
+                           : std::nullopt);
     }
     ctx.report.toolSeconds += toolSeconds;
     clock_ += toolSeconds;
@@ -523,6 +679,8 @@ bool PipelineRunner::act(CycleContext& ctx) {
     e.seconds = executed->durationSeconds + toolSeconds;
     emit(std::move(e));
   }
+  if (ctx.viewClearedAt >= 0)
+    aheadOverlapSeconds_ = ctx.report.motionSeconds + ctx.report.toolSeconds - ctx.viewClearedAt;
   ctx.report.outcome = CycleOutcome::Picked;
   ctx.report.pickedObject = objectId;
   ctx.report.message = "picked part " + std::to_string(objectId);
@@ -554,15 +712,22 @@ CycleReport PipelineRunner::runCycle() {
 
   const bool picked = waitIfPaused() && perceive(ctx) && localize(ctx) && chooseGrasp(ctx) && act(ctx);
   if (!picked && ctx.report.outcome == CycleOutcome::Picked) ctx.report.outcome = CycleOutcome::Aborted;
-  clock_ += ctx.report.acquisitionSeconds + ctx.report.compute.total();
-  if (simulation_) simulation_->advanceClock(ctx.report.acquisitionSeconds + ctx.report.compute.total());
+  // A capture ahead started in a cycle that then failed would show a pile the failure may
+  // have changed (a part fallen back): only a picked cycle hands its capture on.
+  if (!picked) discardCaptureAhead();
+  const double perceptionSeconds = ctx.report.acquisitionSeconds + ctx.report.compute.total() -
+                                   ctx.report.hiddenPerceptionSeconds;
+  clock_ += perceptionSeconds;
+  if (simulation_) simulation_->advanceClock(perceptionSeconds);
 
   if (ctx.report.outcome == CycleOutcome::NoGrasp && ctx.report.graspsConsidered == 0)
     agitateBin(ctx.report);
+  if (ctx.report.outcome == CycleOutcome::PartsUnrecognised) recoverUnrecognised(ctx.report);
 
   if (ctx.report.outcome == CycleOutcome::Picked || ctx.report.outcome == CycleOutcome::BinEmpty) {
     consecutiveFailures_ = 0;
     agitationsWithoutPick_ = 0;
+    unrecognisedInARow_ = 0;
   } else if (!ctx.report.agitated && (ctx.report.outcome == CycleOutcome::NoGrasp ||
                                       ctx.report.outcome == CycleOutcome::PickFailed)) {
     ++consecutiveFailures_;  // a shake is a recovery with its own limit, not a failure
@@ -621,6 +786,7 @@ void PipelineRunner::agitateBin(CycleReport& report) {
 RunReport PipelineRunner::run(int maxCycles, const std::function<void(const CycleReport&)>& onCycle) {
   RunReport run;
   stopRequested_ = false;
+  captureAheadActive_ = spec_.cycle.captureAhead;
   while (maxCycles <= 0 || static_cast<int>(run.cycles.size()) < maxCycles) {
     if (stopRequested_) {
       run.endReason = "stopped by the operator";
@@ -630,6 +796,8 @@ RunReport PipelineRunner::run(int maxCycles, const std::function<void(const Cycl
     if (onCycle) onCycle(report);
     run.cycles.push_back(report);
     if (report.outcome == CycleOutcome::Picked) ++run.picks;
+    if (report.outcome == CycleOutcome::PartsUnrecognised) ++run.unrecognisedCycles;
+    if (report.wrongPick) ++run.wrongPicks;
     if (report.agitated)
       ++run.agitations;
     else if (report.outcome == CycleOutcome::NoGrasp || report.outcome == CycleOutcome::PickFailed)
@@ -655,7 +823,17 @@ RunReport PipelineRunner::run(int maxCycles, const std::function<void(const Cycl
       break;
     }
   }
+  // A frame captured ahead for a cycle that will not run now would be stale by the next start.
+  captureAheadActive_ = false;
+  discardCaptureAhead();
   if (run.endReason.empty()) run.endReason = "cycle limit reached";
+  if (simulation_ && !simulation_->parts().empty()) {
+    run.partsLeft = static_cast<int>(simulation_->partsInBin());
+    if (run.binEmpty && *run.partsLeft > 0)
+      run.endReason += formatText(" (yet the simulation has %d part(s) in the bin that neither the "
+                                  "localizer nor the floor check saw)",
+                                  *run.partsLeft);
+  }
   if (state_ != CycleState::Faulted) setState(CycleState::Idle);
   return run;
 }

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -12,6 +13,7 @@
 
 #include "engine/cell/cell.hpp"
 #include "engine/pipeline/events.hpp"
+#include "engine/pipeline/pick_truth.hpp"
 #include "engine/pipeline/pipeline_spec.hpp"
 #include "engine/pipeline/reports.hpp"
 #include "engine/plugin/registry.hpp"
@@ -75,6 +77,12 @@ class PipelineRunner {
  private:
   struct PlannedStep;
   struct CycleContext;
+  /// What a capture ahead brings back to the next cycle.
+  struct AheadPerception {
+    Result<Frame> frame;
+    Result<std::vector<ObjectPose>> poses;
+    double captureSeconds = 0, localizationSeconds = 0;
+  };
 
   void setState(CycleState state);
   void emit(Event event);
@@ -84,8 +92,24 @@ class PipelineRunner {
   bool waitIfPaused();
   void fault(CycleReport& report, const Error& error, const std::string& whatToDo);
 
+  /// Captures a frame (3D, plus 2D from a second device), retrying a time-out once.
+  Result<Frame> captureFrame(std::stop_token stop);
   bool perceive(CycleContext& ctx);
+  /// Starts the next cycle's capture and localization on a second thread (capture ahead).
+  void startCaptureAhead();
+  /// Waits for a capture ahead still running and drops its result.
+  void discardCaptureAhead();
+  /// Emits the log lines that services wrote from the capture-ahead thread.
+  void flushDeferredLogs();
   bool localize(CycleContext& ctx);
+  /// After an empty localization: the bin floor check decides between "bin empty" and "parts
+  /// present but not recognised".
+  void classifyEmptyFrame(CycleContext& ctx);
+  /// The recovery policy for a cycle that ended PartsUnrecognised: shake, capture again, or
+  /// stop for the operator (a fault) once the attempts are used up.
+  void recoverUnrecognised(CycleReport& report);
+  /// Simulated cells: judges the grip of this cycle against the frame's ground truth.
+  void judgePick(CycleContext& ctx, std::optional<std::int64_t> gripped);
   bool chooseGrasp(CycleContext& ctx);
   Result<std::vector<PlannedStep>> planSequence(const Grasp& grasp, const std::vector<double>& start,
                                                 const PointCloud* sceneCloud, double& planSeconds);
@@ -120,6 +144,15 @@ class PipelineRunner {
   int cycle_ = 0;
   int consecutiveFailures_ = 0;
   int agitationsWithoutPick_ = 0;
+  int unrecognisedInARow_ = 0;
+  // Capture ahead: the next cycle's perception, started when the view cleared, and the cell
+  // time this cycle spent after that (what the perception hides behind).
+  bool captureAheadActive_ = false;  ///< inside run() with cycle.capture_ahead
+  std::future<AheadPerception> ahead_;
+  double aheadOverlapSeconds_ = 0;
+  std::mutex deferredMutex_;
+  std::vector<std::pair<LogLevel, std::string>> deferredLogs_;
+  std::optional<PickTruth> truth_;  ///< judges picks where frames carry ground truth
   double clock_ = 0;
   bool loaded_ = false;
   bool connected_ = false;

@@ -1,5 +1,7 @@
 #include "engine/pipeline/validation.hpp"
 
+#include <algorithm>
+
 namespace pdk::pipeline {
 
 namespace {
@@ -25,12 +27,21 @@ void checkSteps(const PipelineSpec& spec, const cell::Cell& cell, std::vector<pa
       ++releases;
       if (grips == 0) out.push_back({path + ".tool", "releases before any grip"});
     }
+    if (step.viewClear && grips == 0)
+      out.push_back({path + ".view_clear", "is set on '" + step.name +
+                                               "', before the grip: the robot is still over the "
+                                               "bin there; mark a step after the pick (the drop)"});
     if (step.target == StepTarget::Pick) pickSeen = true;
     if ((step.target == StepTarget::PostPick || step.target == StepTarget::Drop) && !pickSeen)
       out.push_back({path + ".target", "'" + std::string(toString(step.target)) +
                                            "' comes before the pick step"});
   }
   if (grips != 1) out.push_back({"steps", "a cycle needs exactly one grip (on the pick step)"});
+  if (spec.cycle.captureAhead &&
+      std::none_of(spec.steps.begin(), spec.steps.end(), [](const ActionStep& s) { return s.viewClear; }))
+    out.push_back({"cycle.capture_ahead", "no step says when the camera's view is clear: set "
+                                          "view_clear on the step that takes the robot out of "
+                                          "view (the drop)"});
   if (releases != 1) out.push_back({"steps", "a cycle needs exactly one release"});
 
   auto needsJoints = [&](StepTarget target, const std::vector<double>& joints, const char* field) {
@@ -87,6 +98,16 @@ std::vector<params::Issue> validatePipeline(const PipelineSpec& spec,
     if (a->maxAttempts < 1)
       issues.push_back({"recovery.agitate_bin.max_attempts", "must be at least 1"});
   }
+  const auto& u = spec.unrecognised;
+  if (u.action == UnrecognisedAction::Shake && !spec.agitation)
+    issues.push_back({"recovery.unrecognised_parts.action",
+                      "is 'shake' but no bin vibrator is set: add recovery.agitate_bin or choose "
+                      "'capture_again' or 'stop'"});
+  if (u.maxAttempts < 1)
+    issues.push_back({"recovery.unrecognised_parts.max_attempts", "must be at least 1"});
+  if (!(u.minAreaCm2 > 0 && u.minAreaCm2 <= 10000))
+    issues.push_back({"recovery.unrecognised_parts.min_area_cm2",
+                      "must be above 0 and at most 10000 cm2"});
 
   checkSteps(spec, cell, issues);
   if (!cell.homeJoints.empty() && !cell.dropJoints.empty() &&

@@ -7,22 +7,12 @@
 #include <numeric>
 #include <sstream>
 
+#include "engine/geometry/pose_error.hpp"
+
 namespace pdk::cli::evaluation {
 
 double mssd(const Pose& estimate, const Pose& truth, const BopModel& model) {
-  double best = std::numeric_limits<double>::infinity();
-  const std::vector<Pose> identity{Pose::Identity()};
-  const auto& symmetries = model.symmetries.empty() ? identity : model.symmetries;
-  for (const auto& s : symmetries) {
-    const Pose t = truth * s;
-    double worst = 0;
-    for (const auto& v : model.vertices) {
-      worst = std::max(worst, (estimate * v - t * v).norm());
-      if (worst >= best) break;
-    }
-    best = std::min(best, worst);
-  }
-  return best;
+  return geometry::mssd(estimate, truth, model.vertices, model.symmetries);
 }
 
 FrameResult scoreFrame(const std::vector<ObjectPose>& detections,

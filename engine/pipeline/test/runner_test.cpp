@@ -382,3 +382,213 @@ TEST_F(RunnerTest, CycleStopEndsTheRunAfterTheCurrentCycle) {
 }
 
 }  // namespace
+
+// --- Bin empty or parts not recognised: the floor check, not the localizer, decides. ---
+
+TEST_F(RunnerTest, AnEmptyFrameWithAClearFloorEndsTheRunAsBinEmpty) {
+  TestWorld::get().reset(0);
+  PipelineRunner runner(registry);
+  ASSERT_TRUE(runner.load(makeCell(), makeSpec(), "."));
+  const auto report = runner.run(0);
+  ASSERT_EQ(report.cycles.size(), 1u);
+  EXPECT_EQ(report.cycles[0].outcome, CycleOutcome::BinEmpty);
+  EXPECT_TRUE(report.binEmpty);
+  EXPECT_NE(report.cycles[0].message.find("bin floor is clear"), std::string::npos)
+      << report.cycles[0].message;
+}
+
+TEST_F(RunnerTest, PartsTheLocalizerMissesNeverEndTheRunAsBinEmpty) {
+  TestWorld::get().reset(3);
+  TestWorld::get().unrecognised = {2};  // parts 0 and 1 are found, part 2 never is
+  PipelineRunner runner(registry);
+  Recorder recorder;
+  runner.addObserver(recorder.observer());
+  auto spec = makeSpec();
+  spec.unrecognised.action = UnrecognisedAction::CaptureAgain;
+  spec.unrecognised.maxAttempts = 2;
+  ASSERT_TRUE(runner.load(makeCell(), spec, "."));
+  const auto report = runner.run(0);
+  EXPECT_EQ(report.picks, 2);
+  EXPECT_FALSE(report.binEmpty) << report.endReason;
+  // Two captures again, then the third such cycle stops for the operator.
+  EXPECT_EQ(report.unrecognisedCycles, 2);
+  ASSERT_EQ(report.cycles.size(), 5u);
+  EXPECT_EQ(report.cycles[2].outcome, CycleOutcome::PartsUnrecognised);
+  EXPECT_NE(report.cycles[2].message.find("parts present but not recognised"), std::string::npos)
+      << report.cycles[2].message;
+  EXPECT_NE(report.cycles[2].message.find("capturing again (1 of 2)"), std::string::npos);
+  EXPECT_EQ(report.cycles[4].outcome, CycleOutcome::Faulted);
+  EXPECT_EQ(runner.state(), CycleState::Faulted);
+  EXPECT_NE(report.endReason.find("3 cycles in a row saw parts that the localizer did not find"),
+            std::string::npos)
+      << report.endReason;
+  EXPECT_EQ(report.endReason.find("bin is empty"), std::string::npos) << report.endReason;
+  EXPECT_EQ(recorder.count(EventType::Fault), 1);
+}
+
+TEST_F(RunnerTest, UnrecognisedPartsShakeTheBinWhenTheCellHasAVibrator) {
+  TestWorld::get().reset(2);
+  TestWorld::get().unrecognised = {0, 1};
+  TestWorld::get().shakeFrees = true;  // the shake turns the parts so the localizer finds them
+  PipelineRunner runner(registry);
+  auto spec = makeSpec();
+  spec.agitation = BinAgitation{};
+  spec.unrecognised.action = UnrecognisedAction::Shake;
+  ASSERT_TRUE(runner.load(makeCell(), spec, "."));
+  const auto report = runner.run(0);
+  EXPECT_TRUE(report.binEmpty) << report.endReason;
+  EXPECT_EQ(report.picks, 2);
+  EXPECT_EQ(report.agitations, 1);
+  EXPECT_EQ(report.cycles[0].outcome, CycleOutcome::PartsUnrecognised);
+  EXPECT_TRUE(report.cycles[0].agitated);
+}
+
+TEST_F(RunnerTest, StopPolicyFaultsAtTheFirstUnrecognisedFrame) {
+  TestWorld::get().reset(1);
+  TestWorld::get().unrecognised = {0};
+  PipelineRunner runner(registry);
+  auto spec = makeSpec();
+  spec.unrecognised.action = UnrecognisedAction::Stop;
+  ASSERT_TRUE(runner.load(makeCell(), spec, "."));
+  const auto report = runner.run(0);
+  ASSERT_EQ(report.cycles.size(), 1u);
+  EXPECT_EQ(report.cycles[0].outcome, CycleOutcome::Faulted);
+  EXPECT_FALSE(report.binEmpty);
+  EXPECT_NE(report.endReason.find("'stop'"), std::string::npos) << report.endReason;
+  // After the operator's reset the cell may try again.
+  ASSERT_TRUE(runner.reset());
+  EXPECT_EQ(runner.runCycle().outcome, CycleOutcome::Faulted);
+}
+
+TEST_F(RunnerTest, AFrameThatShowsNothingOfTheBinIsNotAnEmptyBin) {
+  TestWorld::get().reset(0);
+  TestWorld::get().cameraBlind = true;
+  PipelineRunner runner(registry);
+  ASSERT_TRUE(runner.load(makeCell(), makeSpec(), "."));
+  const auto cycle = runner.runCycle();
+  EXPECT_EQ(cycle.outcome, CycleOutcome::PartsUnrecognised);
+  EXPECT_NE(cycle.message.find("no point inside the bin"), std::string::npos) << cycle.message;
+}
+
+TEST_F(RunnerTest, ShakePolicyWithoutAVibratorIsAValidationIssue) {
+  auto spec = makeSpec();
+  spec.unrecognised.action = UnrecognisedAction::Shake;
+  spec.unrecognised.maxAttempts = 0;
+  const auto issues = describeAll(validatePipeline(spec, *registry, makeCell()));
+  EXPECT_THAT(issues, ::testing::Contains(::testing::HasSubstr(
+                          "recovery.unrecognised_parts.action: is 'shake' but no bin vibrator")));
+  EXPECT_THAT(issues, ::testing::Contains("recovery.unrecognised_parts.max_attempts: must be at least 1"));
+}
+
+TEST_F(RunnerTest, UnrecognisedPartsPolicyRoundTripsThroughJson) {
+  auto json = toJson(makeSpec());
+  json["recovery"] = {{"unrecognised_parts", {{"action", "stop"}, {"max_attempts", 5}}}};
+  auto spec = pipelineFromJson(json);
+  ASSERT_TRUE(spec) << spec.error().message;
+  EXPECT_EQ(spec->unrecognised.action, UnrecognisedAction::Stop);
+  EXPECT_EQ(spec->unrecognised.maxAttempts, 5);
+  json["recovery"] = {{"agitate_bin", nlohmann::json::object()}};
+  EXPECT_EQ(pipelineFromJson(json)->unrecognised.action, UnrecognisedAction::Shake);
+  json["recovery"] = nlohmann::json::object();
+  EXPECT_EQ(pipelineFromJson(json)->unrecognised.action, UnrecognisedAction::CaptureAgain);
+  json["recovery"] = {{"unrecognised_parts", {{"action", "pray"}}}};
+  const auto bad = pipelineFromJson(json);
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("recovery.unrecognised_parts.action"), std::string::npos)
+      << bad.error().message;
+}
+
+// --- Picks judged against the simulation's ground truth. ---
+
+cell::Cell cellWithPartModel() {
+  auto c = makeCell();
+  c.part.mesh = PDK_SOURCE_DIR "/resources/cells/demo/models/part/hat_part.stl";
+  return c;
+}
+
+TEST_F(RunnerTest, PicksOnTrueLocalizationsAreJudgedRight) {
+  PipelineRunner runner(registry);
+  ASSERT_TRUE(runner.load(cellWithPartModel(), makeSpec(), "."));
+  const auto report = runner.run(0);
+  EXPECT_EQ(report.picks, 3);
+  EXPECT_EQ(report.wrongPicks, 0);
+  ASSERT_TRUE(report.cycles[0].judged);
+  EXPECT_NE(report.cycles[0].truth.find("gripped part 0, 0.0 mm"), std::string::npos)
+      << report.cycles[0].truth;
+}
+
+TEST_F(RunnerTest, AGripOnAPartFarFromItsLocalizedPoseIsAWrongPick) {
+  TestWorld::get().misplaced = {1};
+  PipelineRunner runner(registry);
+  ASSERT_TRUE(runner.load(cellWithPartModel(), makeSpec(), "."));
+  const auto report = runner.run(0);
+  EXPECT_EQ(report.picks, 3);
+  EXPECT_EQ(report.wrongPicks, 1);
+  const auto wrong = std::find_if(report.cycles.begin(), report.cycles.end(),
+                                  [](const CycleReport& c) { return c.wrongPick; });
+  ASSERT_NE(wrong, report.cycles.end());
+  EXPECT_EQ(wrong->pickedObject, 1);
+  EXPECT_NE(wrong->truth.find("100.0 mm (MSSD)"), std::string::npos) << wrong->truth;
+  EXPECT_EQ(toJson(report)["wrong_picks"], 1);
+}
+
+// --- Capture ahead: the next frame is taken while the robot finishes out of view. ---
+
+TEST_F(RunnerTest, CaptureAheadHidesPerceptionBehindTheDropAndHomeMotions) {
+  PipelineRunner runner(registry);
+  auto spec = makeSpec();  // the standard steps: the view is clear once over the drop
+  spec.cycle.captureAhead = true;
+  ASSERT_TRUE(runner.load(makeCell(), spec, "."));
+  Recorder recorder;
+  runner.addObserver(recorder.observer());
+  const auto report = runner.run(0);
+  EXPECT_EQ(report.picks, 3);
+  EXPECT_TRUE(report.binEmpty) << report.endReason;
+  ASSERT_EQ(report.cycles.size(), 4u);
+  EXPECT_FALSE(report.cycles[0].capturedAhead);
+  EXPECT_DOUBLE_EQ(report.cycles[0].hiddenPerceptionSeconds, 0.0);
+  for (std::size_t i = 1; i < report.cycles.size(); ++i) {
+    const auto& c = report.cycles[i];
+    EXPECT_TRUE(c.capturedAhead) << "cycle " << c.cycle;
+    // Exposure 0.5 s plus compute, all behind the release (0.25 s) and the home motion (1 s).
+    EXPECT_NEAR(c.hiddenPerceptionSeconds, 0.5 + c.compute.capture + c.compute.localization, 1e-12);
+    EXPECT_NEAR(c.cycleSeconds(), c.motionSeconds + c.toolSeconds + c.compute.grasping + c.compute.planning,
+                1e-9);
+  }
+  // The frame of cycle 2 was taken after cycle 1's grip: part 0 is no longer in it.
+  std::vector<std::size_t> partsPerFrame;
+  for (const auto& e : recorder.events)
+    if (e.type == EventType::FrameCaptured) partsPerFrame.push_back(e.frame->groundTruth->objects.size());
+  EXPECT_EQ(partsPerFrame, (std::vector<std::size_t>{3, 2, 1, 0}));
+  EXPECT_EQ(recorder.count(EventType::PosesFound), 4);
+}
+
+TEST_F(RunnerTest, OnlyAPickedCycleHandsOnACaptureAhead) {
+  TestWorld::get().reset(2);
+  TestWorld::get().ungrippable = {0};
+  PipelineRunner runner(registry);
+  auto spec = makeSpec();
+  spec.cycle.captureAhead = true;
+  ASSERT_TRUE(runner.load(makeCell(), spec, "."));
+  const auto report = runner.run(0);
+  EXPECT_EQ(report.picks, 1);
+  ASSERT_GE(report.cycles.size(), 2u);
+  EXPECT_EQ(report.cycles[0].outcome, CycleOutcome::PickFailed);
+  EXPECT_FALSE(report.cycles[1].capturedAhead);  // nothing was picked, nothing captured ahead
+}
+
+TEST_F(RunnerTest, CaptureAheadNeedsAStepThatClearsTheView) {
+  auto spec = makeSpec();
+  spec.cycle.captureAhead = true;
+  for (auto& step : spec.steps) step.viewClear = false;
+  spec.steps[1].viewClear = true;  // above-pick: still over the bin
+  const auto issues = describeAll(validatePipeline(spec, *registry, makeCell()));
+  EXPECT_THAT(issues, ::testing::Contains(::testing::HasSubstr("steps[1].view_clear: is set on 'above-pick', before the grip")));
+  spec.steps[1].viewClear = false;
+  EXPECT_THAT(describeAll(validatePipeline(spec, *registry, makeCell())),
+              ::testing::Contains(::testing::HasSubstr("cycle.capture_ahead: no step says when the camera's view is clear")));
+  auto json = toJson(makeSpec());
+  EXPECT_EQ(json["steps"][6]["view_clear"], true);
+  json["cycle"]["capture_ahead"] = true;
+  EXPECT_TRUE(pipelineFromJson(json)->cycle.captureAhead);
+}

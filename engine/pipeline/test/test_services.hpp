@@ -2,7 +2,9 @@
 // Small deterministic services for pipeline tests: a "bin" of N parts shared through a
 // TestWorld, with switches to make each stage fail. Statically linked (PDK_STATIC_PLUGIN).
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <set>
 #include <thread>
@@ -26,6 +28,9 @@ struct TestWorld {
   std::atomic<int> carryMotions{0};             ///< motions started while a part was held
   std::vector<std::pair<std::string, bool>> outputs;  ///< robot outputs switched, in order
   bool shakeFrees = false;  ///< the bin vibrator makes every unplannable part plannable
+  std::set<std::int64_t> unrecognised;  ///< the localizer does not find these parts
+  std::set<std::int64_t> misplaced;     ///< the localizer reports these 0.1 m off in x
+  bool cameraBlind = false;             ///< frames hold no point of the bin
 
   static TestWorld& get() {
     static TestWorld world;
@@ -45,6 +50,9 @@ struct TestWorld {
     carryMotions = 0;
     outputs.clear();
     shakeFrees = false;
+    unrecognised.clear();
+    misplaced.clear();
+    cameraBlind = false;
   }
 };
 
@@ -55,16 +63,38 @@ class TestCapture : public Capture3D {
     exposure_ = p.at("exposure").get<double>();
     return {};
   }
+  /// A camera 1 m above the bin's floor looking down: the floor on a 10 mm grid, and each part in
+  /// the bin a 40 x 40 mm patch 20 mm above it at 2 mm spacing, centred on its pose.
   Result<Frame> capture3D(std::stop_token) override {
+    const auto& world = TestWorld::get();
     Frame f;
     f.acquisitionSeconds = exposure_;
+    f.worldFromCamera = Eigen::Translation3d(0, 0, 1) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+    const Pose cameraFromWorld = f.worldFromCamera.inverse();
     GroundTruth gt;
-    for (auto id : TestWorld::get().partsInBin) {
+    std::vector<Eigen::Vector2d> centres;
+    for (auto id : world.partsInBin) {
       ObjectPose o;
       o.id = id;
-      o.pose.translation() = Eigen::Vector3d(0.1 * static_cast<double>(id), 0, 0.5);
+      o.pose.translation() = Eigen::Vector3d(0.1 * static_cast<double>(id), 0, 0.02);
       gt.objects.push_back(o);
-      f.cloud.points.emplace_back(0.1f * static_cast<float>(id), 0.f, 1.f);
+      centres.push_back(o.pose.translation().head<2>());
+    }
+    auto add = [&](double x, double y, double z) {
+      f.cloud.points.push_back((cameraFromWorld * Eigen::Vector3d(x, y, z)).cast<float>());
+    };
+    auto underPart = [&](double x, double y) {
+      return std::any_of(centres.begin(), centres.end(), [&](const Eigen::Vector2d& c) {
+        return std::abs(x - c.x()) <= 0.02 && std::abs(y - c.y()) <= 0.02;
+      });
+    };
+    if (!world.cameraBlind) {
+      for (double x = -0.29; x <= 0.29; x += 0.01)
+        for (double y = -0.19; y <= 0.19; y += 0.01)
+          if (!underPart(x, y)) add(x, y, 0.0);
+      for (const auto& c : centres)
+        for (double dx = -0.02; dx <= 0.02; dx += 0.002)
+          for (double dy = -0.02; dy <= 0.02; dy += 0.002) add(c.x() + dx, c.y() + dy, 0.02);
     }
     f.cloud.width = f.cloud.points.size();
     f.cloud.height = 1;
@@ -81,7 +111,14 @@ class TestLocalization : public Localization {
   static params::Schema schema() { return {}; }
   Status configure(const nlohmann::json&, const ServiceContext&) override { return {}; }
   Result<std::vector<ObjectPose>> localize(const Frame& frame, std::stop_token) override {
-    return frame.groundTruth->objects;
+    const auto& world = TestWorld::get();
+    std::vector<ObjectPose> found;
+    for (auto o : frame.groundTruth->objects) {
+      if (world.unrecognised.contains(o.id)) continue;
+      if (world.misplaced.contains(o.id)) o.pose.translation().x() += 0.1;
+      found.push_back(o);
+    }
+    return found;
   }
 };
 
@@ -155,7 +192,10 @@ class TestRobot : public RobotControl {
     auto& world = TestWorld::get();
     if (name != "bin_vibrator") return fail(ErrorCode::InvalidInput, "test: no output " + name);
     world.outputs.emplace_back(name, on);
-    if (on && world.shakeFrees) world.unplannable.clear();
+    if (on && world.shakeFrees) {
+      world.unplannable.clear();
+      world.unrecognised.clear();
+    }
     return {};
   }
 
@@ -184,6 +224,7 @@ class TestGripper : public GripperControl {
     }
     ToolResult r;
     r.state.holding = world.held.has_value();
+    r.state.heldObjectId = world.held.value_or(-1);
     r.durationSeconds = 0.25;
     return r;
   }
