@@ -97,8 +97,11 @@ Status writeArchive(const std::filesystem::path& file, const ArchiveContents& co
 /// Packs a pipeline folder (cell.json, pipeline.json, models/, optional frames/; a manifest.json
 /// there is ignored and regenerated) into an archive. Required plugins come from pipeline.json's
 /// services, with the versions `registry` has loaded, or "*" without a registry.
+/// `pipelineFile`, when given, is packed as pipeline.json instead of the folder's own: one cell
+/// folder can then make archives of several pipelines.
 Status packDirectory(const std::filesystem::path& dir, const std::filesystem::path& outFile,
-                     const plugin::Registry* registry = nullptr, const ArchiveLimits& limits = {});
+                     const plugin::Registry* registry = nullptr, const ArchiveLimits& limits = {},
+                     const std::filesystem::path& pipelineFile = {});
 
 /// Validates an archive and unpacks it into `outDir`. A non-empty outDir is refused unless
 /// `overwrite`, and even then only when it holds an unpacked pipeline (a cell.json or

@@ -208,7 +208,7 @@ Status writeArchive(const fs::path& file, const ArchiveContents& contents,
 }
 
 Status packDirectory(const fs::path& dir, const fs::path& outFile, const plugin::Registry* registry,
-                     const ArchiveLimits& limits) {
+                     const ArchiveLimits& limits, const fs::path& pipelineFile) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
     return fail(ErrorCode::NotFound, "pipeline folder '" + dir.string() + "' does not exist");
@@ -221,7 +221,10 @@ Status packDirectory(const fs::path& dir, const fs::path& outFile, const plugin:
   if (!cell) return fail(cell.error().code, "cell.json: " + cell.error().message);
   contents.cell = std::move(*cell);
 
-  auto pipelineJson = readJsonFile(dir / kPipelineEntry, kPipelineEntry, dir);
+  auto pipelineJson =
+      pipelineFile.empty()
+          ? readJsonFile(dir / kPipelineEntry, kPipelineEntry, dir)
+          : readJsonFile(pipelineFile, kPipelineEntry, pipelineFile.parent_path());
   if (!pipelineJson) return std::unexpected(pipelineJson.error());
   auto spec = pipeline::pipelineFromJson(*pipelineJson);
   if (!spec) return fail(spec.error().code, "pipeline.json: " + spec.error().message);

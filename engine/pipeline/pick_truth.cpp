@@ -23,7 +23,8 @@ Result<PickTruth> PickTruth::fromCell(const cell::Cell& cell, const std::filesys
   const std::size_t stride = mesh->vertices.size() / kMaxVertices + 1;
   for (std::size_t i = 0; i < mesh->vertices.size(); i += stride) truth.vertices_.push_back(mesh->vertices[i]);
   truth.symmetries_ = geometry::symmetryTransforms(cell.part.symmetry);
-  truth.threshold_ = factor * geometry::diameter(truth.vertices_);
+  truth.diameter_ = geometry::diameter(truth.vertices_);
+  truth.threshold_ = factor * truth.diameter_;
   return truth;
 }
 

@@ -35,11 +35,13 @@ class PickTruth {
   std::optional<Verdict> judge(const Frame& frame, const Pose& localized,
                                std::optional<std::int64_t> gripped) const;
   double threshold() const { return threshold_; }
+  double partDiameter() const { return diameter_; }
 
  private:
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<Pose> symmetries_;
   double threshold_ = 0;
+  double diameter_ = 0;
 };
 
 }  // namespace pdk::pipeline

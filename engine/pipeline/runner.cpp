@@ -185,6 +185,9 @@ Status PipelineRunner::load(const cell::Cell& cell, const PipelineSpec& spec,
     if (auto truth = PickTruth::fromCell(cell_, dataDir)) truth_ = std::move(*truth);
     else log(LogLevel::Info, "picks are not judged against ground truth: " + truth.error().message);
   }
+  // A tenth of the part's size tells one part from its neighbours (centres of touching parts lie
+  // half a part apart or more) and keeps a part that did not move.
+  avoidRadius_ = truth_ ? 0.1 * truth_->partDiameter() : 0.02;
 
   avoid_.clear();
   cycle_ = 0;
@@ -472,6 +475,21 @@ void PipelineRunner::recoverUnrecognised(CycleReport& report) {
         "out by hand, then reset.");
 }
 
+void PipelineRunner::avoidPart(const CycleContext& ctx, std::int64_t id) {
+  for (const auto& pose : ctx.poses)
+    if (pose.id == id) avoid_.push_back(pose.pose.translation());
+}
+
+std::set<std::int64_t> PipelineRunner::avoidedIds(const std::vector<ObjectPose>& poses) const {
+  std::set<std::int64_t> ids;
+  for (const auto& pose : poses)
+    if (std::any_of(avoid_.begin(), avoid_.end(), [&](const Eigen::Vector3d& p) {
+          return (p - pose.pose.translation()).norm() < avoidRadius_;
+        }))
+      ids.insert(pose.id);
+  return ids;
+}
+
 void PipelineRunner::judgePick(CycleContext& ctx, std::optional<std::int64_t> gripped) {
   if (!truth_) return;
   const auto localized = std::find_if(ctx.poses.begin(), ctx.poses.end(), [&](const ObjectPose& o) {
@@ -537,7 +555,8 @@ bool PipelineRunner::chooseGrasp(CycleContext& ctx) {
   GraspRequest request;
   request.frame = ctx.frame.get();
   request.objects = ctx.poses;
-  request.avoidObjectIds = avoid_;
+  const auto avoided = avoidedIds(ctx.poses);
+  request.avoidObjectIds = avoided;
   request.robotState = *state;
   const auto start = Clock::now();
   auto grasps = grasping_->computeGrasps(request, stopSource_.get_token());
@@ -557,7 +576,7 @@ bool PipelineRunner::chooseGrasp(CycleContext& ctx) {
   std::string lastFailure = "no grasp candidate for the found parts";
   for (const auto& grasp : *grasps) {
     if (ctx.report.graspsConsidered >= spec_.cycle.maxGraspAttempts) break;
-    if (avoid_.contains(grasp.objectId)) continue;
+    if (avoided.contains(grasp.objectId)) continue;
     ++ctx.report.graspsConsidered;
     tried.insert(grasp.objectId);
     auto plan = planSequence(grasp, state->positions, &ctx.worldCloud, ctx.report.compute.planning);
@@ -585,7 +604,7 @@ bool PipelineRunner::chooseGrasp(CycleContext& ctx) {
     log(LogLevel::Info, "grasp rejected by planning, " + lastFailure);
   }
   // Parts none of whose grasps could be planned are not tried again in this run.
-  avoid_.insert(tried.begin(), tried.end());
+  for (const auto id : tried) avoidPart(ctx, id);
   ctx.report.outcome = CycleOutcome::NoGrasp;
   ctx.report.message = "no plannable grasp (" + std::to_string(ctx.report.graspsConsidered) +
                        " tried); last: " + lastFailure;
@@ -623,7 +642,7 @@ bool PipelineRunner::act(CycleContext& ctx) {
     if (carrying) {
       auto tool = gripper_->state();
       if (tool && !tool->holding) {
-        avoid_.insert(objectId);
+        avoidPart(ctx, objectId);
         ctx.report.outcome = CycleOutcome::PickFailed;
         ctx.report.message = "part " + std::to_string(objectId) + " was lost during '" + step.name + "'";
         Event e;
@@ -650,7 +669,7 @@ bool PipelineRunner::act(CycleContext& ctx) {
           if (step.tool == StepTool::Grip) judgePick(ctx, std::nullopt);
           // Nothing was gripped: release to be safe, avoid this part, go on next cycle.
           (void)gripper_->command({ToolAction::Release}, stopSource_.get_token());
-          avoid_.insert(objectId);
+          avoidPart(ctx, objectId);
           ctx.report.outcome = CycleOutcome::PickFailed;
           ctx.report.message = "grip failed on part " + std::to_string(objectId) + ": " + result.error().message;
           Event e;

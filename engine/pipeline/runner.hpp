@@ -140,7 +140,15 @@ class PipelineRunner {
   std::mutex pauseMutex_;
   std::condition_variable pauseChanged_;
   std::stop_source stopSource_;
-  std::set<std::int64_t> avoid_;
+  /// Where the parts lie that failed in this run (world positions of their localized poses). A
+  /// localizer numbers its poses anew in every frame, so a failed part is recognised in the next
+  /// frame by where it lies, not by its id.
+  std::vector<Eigen::Vector3d> avoid_;
+  double avoidRadius_ = 0.02;  ///< m: a pose this close to an avoided one is the same part
+  /// Marks the part of pose `id` in this cycle's poses as failed.
+  void avoidPart(const CycleContext& ctx, std::int64_t id);
+  /// The ids of `poses` that lie where a failed part lies.
+  std::set<std::int64_t> avoidedIds(const std::vector<ObjectPose>& poses) const;
   int cycle_ = 0;
   int consecutiveFailures_ = 0;
   int agitationsWithoutPick_ = 0;

@@ -592,3 +592,19 @@ TEST_F(RunnerTest, CaptureAheadNeedsAStepThatClearsTheView) {
   json["cycle"]["capture_ahead"] = true;
   EXPECT_TRUE(pipelineFromJson(json)->cycle.captureAhead);
 }
+
+TEST_F(RunnerTest, AFailedPartIsAvoidedByWhereItLiesNotByItsId) {
+  TestWorld::get().renumber = true;   // ids differ from frame to frame
+  TestWorld::get().ungrippable = {0};
+  PipelineRunner runner(registry);
+  auto spec = makeSpec();
+  spec.cycle.maxConsecutiveFailures = 3;
+  ASSERT_TRUE(runner.load(makeCell(), spec, "."));
+  const auto report = runner.run(0);
+  // Part 0 fails once and is not tried again under its new ids; 1 and 2 are picked.
+  EXPECT_EQ(report.picks, 2);
+  EXPECT_EQ(report.failedCycles, 2);  // the failed grip, and the last cycle with only part 0 left
+  EXPECT_EQ(report.cycles.size(), 4u);
+  EXPECT_EQ(runner.state(), CycleState::Idle);
+  EXPECT_EQ(report.endReason, "no pickable part left: 1 part(s) remain, all failed earlier in this run");
+}

@@ -31,6 +31,10 @@ struct TestWorld {
   std::set<std::int64_t> unrecognised;  ///< the localizer does not find these parts
   std::set<std::int64_t> misplaced;     ///< the localizer reports these 0.1 m off in x
   bool cameraBlind = false;             ///< frames hold no point of the bin
+  /// The localizer numbers its poses anew in each frame (id = part + 100 x frame), as real ones
+  /// do; planner and gripper map ids back with % 100.
+  bool renumber = false;
+  std::atomic<int> frames{0};
 
   static TestWorld& get() {
     static TestWorld world;
@@ -53,6 +57,8 @@ struct TestWorld {
     unrecognised.clear();
     misplaced.clear();
     cameraBlind = false;
+    renumber = false;
+    frames = 0;
   }
 };
 
@@ -113,7 +119,9 @@ class TestLocalization : public Localization {
   Result<std::vector<ObjectPose>> localize(const Frame& frame, std::stop_token) override {
     const auto& world = TestWorld::get();
     std::vector<ObjectPose> found;
+    const int frameNumber = ++TestWorld::get().frames;
     for (auto o : frame.groundTruth->objects) {
+      if (world.renumber) o.id += 100 * frameNumber;
       if (world.unrecognised.contains(o.id)) continue;
       if (world.misplaced.contains(o.id)) o.pose.translation().x() += 0.1;
       found.push_back(o);
@@ -146,9 +154,11 @@ class TestPlanner : public PathPlanning {
   Status configure(const nlohmann::json&, const ServiceContext&) override { return {}; }
   Result<JointTrajectory> plan(const MotionRequest& request, std::stop_token) override {
     auto& world = TestWorld::get();
-    if (request.targetObjectId && world.unplannable.contains(*request.targetObjectId))
+    std::optional<std::int64_t> part;
+    if (request.targetObjectId) part = *request.targetObjectId % 100;
+    if (part && world.unplannable.contains(*part))
       return fail(ErrorCode::Unreachable, "test: part is out of reach");
-    world.candidate = request.targetObjectId;
+    world.candidate = part;
     JointTrajectory t;
     t.points.push_back({request.start, {}, 0.0});
     auto goal = request.start;
