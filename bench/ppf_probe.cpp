@@ -59,6 +59,9 @@ int main(int argc, char** argv) {
               "full %zu accepted %zu\n",
               st.roiPoints, st.finePoints, st.coarsePoints, st.hypotheses, st.passedQuick,
               st.passedDistinct, st.passedFull, st.accepted);
+  std::printf("floor: %s offset %.2f mm sigma %.2f mm -> cut %.2f mm above the nominal floor\n",
+              st.floorMeasured ? "measured" : "not measured", st.floorOffset * 1000,
+              st.floorSigma * 1000, st.floorCut * 1000);
   std::printf("seconds: prepare %.3f voting %.3f screen %.3f refine %.3f polish %.3f accept %.3f\n",
               st.prepareSeconds, st.votingSeconds, st.screenSeconds, st.refineSeconds,
               st.polishSeconds, st.acceptSeconds);

@@ -8,6 +8,7 @@
 
 #include "engine/cell/cell.hpp"
 #include "engine/core/guarded.hpp"
+#include "plugins/localization_common/floor_estimate.hpp"
 #include "plugins/localization_common/icp.hpp"
 #include "plugins/localization_common/point_grid.hpp"
 #include "plugins/localization_common/scene_cloud.hpp"
@@ -110,9 +111,29 @@ params::Schema PpfLocalization::schema() {
           .inGroup("Output").withDoc("Most poses returned, best first."),
       boolean("use_bin_roi").withLabel("Crop to the bin").defaults(true).inGroup("Region")
           .withDoc("Keep only points inside the bin's inner volume (cells without a bin: all)."),
-      real("roi_margin").withLabel("ROI margin").withUnit("mm").range(0, 100).defaults(5.0)
+      real("roi_margin").withLabel("Wall margin").withUnit("mm").range(0, 100).defaults(5.0)
           .inGroup("Region")
-          .withDoc("Points this close to the bin's walls or floor are cut."),
+          .withDoc("Points this close to the bin's walls are cut. The floor has its own cut "
+                   "(floor_cut); before it, this margin applied to the floor too."),
+      choice("floor_cut", {"measured", "fixed"}).withLabel("Floor cut").defaults("measured")
+          .inGroup("Region")
+          .withDoc("measured: every frame measures the floor in a thin band around the bin's "
+                   "nominal floor (median height, MAD-based noise sigma) and cuts only points "
+                   "within floor_sigmas sigmas (at least min_floor_margin) of it, so a part "
+                   "lying flat keeps its lowest faces; where too little floor is visible (a full "
+                   "bin) floor_margin applies. fixed: points within floor_margin of the nominal "
+                   "floor are cut."),
+      real("floor_margin").withLabel("Floor margin").withUnit("mm").range(0, 100).defaults(5.0)
+          .inGroup("Region")
+          .withDoc("Cut above the nominal floor: always with floor_cut fixed, with measured "
+                   "only when the floor could not be measured."),
+      real("floor_sigmas").withLabel("Floor noise factor").range(1, 20).defaults(4.0)
+          .inGroup("Region").isAdvanced()
+          .withDoc("floor_cut measured: points up to this many noise sigmas above the measured "
+                   "floor are floor."),
+      real("min_floor_margin").withLabel("Minimum floor margin").withUnit("mm").range(0, 20)
+          .defaults(1.0).inGroup("Region").isAdvanced()
+          .withDoc("floor_cut measured: the cut is never closer to the measured floor than this."),
       integer("threads").withLabel("Threads").range(1, 64).defaults(2).isAdvanced()
           .withDoc("Threads for voting and refinement."),
   };
@@ -139,6 +160,10 @@ PpfSettings ppfSettingsFromJson(const nlohmann::json& p) {
   s.laterPassSupport = p.at("later_pass_support").get<double>();
   s.useBinRoi = p.at("use_bin_roi").get<bool>();
   s.roiMargin = p.at("roi_margin").get<double>() * 1e-3;
+  s.measureFloor = p.at("floor_cut").get<std::string>() == "measured";
+  s.floorMargin = p.at("floor_margin").get<double>() * 1e-3;
+  s.floorSigmas = p.at("floor_sigmas").get<double>();
+  s.minFloorMargin = p.at("min_floor_margin").get<double>() * 1e-3;
   s.threads = p.at("threads").get<int>();
   return s;
 }
@@ -176,6 +201,7 @@ Status PpfLocalization::configure(const nlohmann::json& params, const ServiceCon
     ppf_ = std::make_shared<const PpfModel>(PpfModel::train(coarseModel_, q));
     hasBin_ = context.cell->bin.innerSize.minCoeff() > 0;
     bin_ = context.cell->bin;
+    log_ = context.log;
     if (context.log)
       context.log(LogLevel::Info,
                   "PPFLocalization: model of " + std::to_string(coarseModel_.points.size()) +
@@ -185,6 +211,19 @@ Status PpfLocalization::configure(const nlohmann::json& params, const ServiceCon
   });
   if (!r) return std::unexpected(r.error());
   return {};
+}
+
+double PpfLocalization::floorCut(const Frame& frame, Stats& st) const {
+  if (!s_.measureFloor) return st.floorCut = s_.floorMargin;
+  const auto floor = lc::estimateFloor(frame.cloud, bin_, frame.worldFromCamera);
+  st.floorMeasured = floor.measured;
+  st.floorOffset = floor.offset;
+  st.floorSigma = floor.sigma;
+  st.floorCut = lc::floorCutHeight(floor, {s_.floorSigmas, s_.minFloorMargin, s_.floorMargin});
+  if (!floor.measured && log_)
+    log_(LogLevel::Info, "PPFLocalization: too little of the bin floor visible to measure it; "
+                         "floor_margin " + std::to_string(s_.floorMargin * 1000) + " mm applies");
+  return st.floorCut;
 }
 
 Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
@@ -208,7 +247,7 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
   so.normalRadius = 2.5 * s_.fineSpacing;
   so.threads = s_.threads;
   if (s_.useBinRoi && hasBin_)
-    so.roi = lc::binRoi(bin_, frame.worldFromCamera, s_.roiMargin, s_.roiMargin, diameter);
+    so.roi = lc::binRoi(bin_, frame.worldFromCamera, s_.roiMargin, floorCut(frame, st), diameter);
   auto scene = lc::prepareScene(frame, so, stop);
   if (!scene) return std::unexpected(scene.error());
   std::vector<Detection> out;

@@ -3,8 +3,10 @@
 // ICP and a verification that rejects poses the scene does not support or that the sensor saw
 // through. The part model is trained from the cell's CAD mesh (or a cloud of the part).
 
+#include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "engine/params/schema.hpp"
 #include "engine/services/localization.hpp"
@@ -34,7 +36,11 @@ struct PpfSettings {
   int passes = 2;
   double laterPassSupport = 0.5;
   bool useBinRoi = true;
-  double roiMargin = 0.005;         ///< m
+  double roiMargin = 0.005;         ///< m: from the walls
+  bool measureFloor = true;         ///< floor cut from the measured floor (else floorMargin)
+  double floorMargin = 0.005;       ///< m above the nominal floor: fixed cut, or the fallback
+  double floorSigmas = 4;           ///< measured cut: noise sigmas above the measured floor
+  double minFloorMargin = 0.001;    ///< m: measured cut at least this above the measured floor
   int threads = 2;
 };
 
@@ -56,6 +62,9 @@ class PpfLocalization : public Localization {
   /// What each stage of detect() kept, for tuning and diagnostics.
   struct Stats {
     std::size_t roiPoints = 0, finePoints = 0, coarsePoints = 0;
+    /// The floor cut (m above the nominal floor) and, with floor_cut measured, the floor.
+    double floorCut = 0, floorOffset = 0, floorSigma = 0;
+    bool floorMeasured = false;
     /// Hypotheses voted, passing the screen, distinct among those, passing the full refinement,
     /// and accepted.
     std::size_t hypotheses = 0, passedQuick = 0, passedDistinct = 0, passedFull = 0, accepted = 0;
@@ -84,9 +93,13 @@ class PpfLocalization : public Localization {
   PpfSettings s_;
   localization_common::ModelCloud coarseModel_;  // voting and ICP
   localization_common::ModelCloud fineModel_;    // fine ICP and verification
+  /// Height above the nominal floor below which this frame's points are cut; fills `st`.
+  double floorCut(const Frame& frame, Stats& st) const;
+
   std::shared_ptr<const PpfModel> ppf_;
   cell::Bin bin_;
   bool hasBin_ = false;
+  std::function<void(LogLevel, const std::string&)> log_;
 };
 
 /// Converts validated parameters (defaults filled in) to settings.
