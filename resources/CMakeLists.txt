@@ -1,9 +1,16 @@
 # Bundled cells, packed into pipeline archives by the build (archives are not committed).
+#   demo.pdk               the demo cell with perception: PPFLocalization and PassiveGripperGrasping
+#   demo_ground_truth.pdk  the same cell told where the parts are (VirtualLocalization and
+#                          VirtualGrasping): for planning and cycle-time studies
 file(GLOB_RECURSE demo_cell_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cells/demo/*)
 set(PDK_DEMO_ARCHIVE ${CMAKE_BINARY_DIR}/resources/cells/demo.pdk CACHE INTERNAL "The demo cell archive")
-# The manifest records the versions of the plugins the demo pipeline uses, so they build first.
+set(PDK_DEMO_GROUND_TRUTH_ARCHIVE ${CMAKE_BINARY_DIR}/resources/cells/demo_ground_truth.pdk
+    CACHE INTERNAL "The demo cell with ground-truth localization")
+set(demo_ground_truth_pipeline ${CMAKE_CURRENT_SOURCE_DIR}/cells/demo_ground_truth.pipeline.json)
+# The manifest records the versions of the plugins the demo pipelines use, so they build first.
 set(demo_plugins)
 foreach(plugin pdk_capture_virtual pdk_localization_virtual pdk_grasping_virtual
+               pdk_localization_ppf pdk_grasping_gripper
                pdk_planning_interpolation pdk_planning_ompl pdk_robot_virtual pdk_gripper_virtual)
   if(TARGET ${plugin})
     list(APPEND demo_plugins ${plugin})
@@ -17,5 +24,14 @@ add_custom_command(
   DEPENDS pdk ${demo_plugins} ${demo_cell_files}
   COMMENT "Packing the demo cell into resources/cells/demo.pdk"
   VERBATIM)
-add_custom_target(pdk_demo_archive ALL DEPENDS ${PDK_DEMO_ARCHIVE})
-install(FILES ${PDK_DEMO_ARCHIVE} DESTINATION ${CMAKE_INSTALL_DATADIR}/pickingdk/cells COMPONENT data)
+add_custom_command(
+  OUTPUT ${PDK_DEMO_GROUND_TRUTH_ARCHIVE}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/resources/cells
+  COMMAND pdk --quiet --plugin-dir ${PDK_BUILD_PLUGIN_DIR} pack ${CMAKE_CURRENT_SOURCE_DIR}/cells/demo
+          --pipeline ${demo_ground_truth_pipeline} -o ${PDK_DEMO_GROUND_TRUTH_ARCHIVE}
+  DEPENDS pdk ${demo_plugins} ${demo_cell_files} ${demo_ground_truth_pipeline}
+  COMMENT "Packing the demo cell with ground-truth localization into resources/cells/demo_ground_truth.pdk"
+  VERBATIM)
+add_custom_target(pdk_demo_archive ALL DEPENDS ${PDK_DEMO_ARCHIVE} ${PDK_DEMO_GROUND_TRUTH_ARCHIVE})
+install(FILES ${PDK_DEMO_ARCHIVE} ${PDK_DEMO_GROUND_TRUTH_ARCHIVE}
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/pickingdk/cells COMPONENT data)

@@ -1,6 +1,7 @@
 #pragma once
 // What a cycle and a run report: the figures `pdk run` prints and writes as JSON.
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -55,8 +56,9 @@ struct CycleReport {
   /// Cycle time on the cell clock: sensor + compute + motion + tool + agitation (in sequence),
   /// less the perception that ran behind the previous cycle's motion.
   double cycleSeconds() const {
-    return acquisitionSeconds + compute.total() + motionSeconds + toolSeconds + agitationSeconds -
-           hiddenPerceptionSeconds;
+    // Never below zero, also where rounding leaves -1e-17 of a cycle that was all hidden.
+    return std::max(0.0, acquisitionSeconds + compute.total() + motionSeconds + toolSeconds +
+                             agitationSeconds - hiddenPerceptionSeconds);
   }
   std::string message;
 };

@@ -1,5 +1,6 @@
-# Runs the demo archive until its bin is empty and checks the report: 13 parts picked, bin
-# empty, one report entry per cycle, every cycle time positive.
+# Runs a demo archive until its bin is empty and checks the report: 13 parts picked, bin empty,
+# the simulation's truth agrees (no part left, no wrong pick), one report entry per cycle, no
+# cycle time below zero and every picking cycle's above.
 file(REMOVE ${REPORT})
 execute_process(
   COMMAND ${PDK} --plugin-dir ${PLUGINS} run ${ARCHIVE} --cycles 0 --seed 1 --report ${REPORT}
@@ -11,17 +12,26 @@ endif()
 file(READ ${REPORT} report)
 string(JSON picks GET "${report}" picks)
 string(JSON empty GET "${report}" bin_empty)
+string(JSON left GET "${report}" parts_left)
+string(JSON wrong GET "${report}" wrong_picks)
 string(JSON cycles LENGTH "${report}" cycles)
 if(NOT picks EQUAL 13 OR NOT empty)
   message(FATAL_ERROR "expected 13 picks and an empty bin, got ${picks} picks, bin_empty=${empty}")
 endif()
+if(NOT left EQUAL 0 OR NOT wrong EQUAL 0)
+  message(FATAL_ERROR "the truth disagrees: ${left} parts left in the bin, ${wrong} wrong picks")
+endif()
 math(EXPR last "${cycles} - 1")
 foreach(i RANGE ${last})
   string(JSON seconds GET "${report}" cycles ${i} cycle_seconds)
-  if(NOT seconds GREATER 0)
-    message(FATAL_ERROR "cycle ${i} has cycle time ${seconds}")
+  string(JSON outcome GET "${report}" cycles ${i} outcome)
+  if(seconds LESS 0 OR (outcome STREQUAL "picked" AND NOT seconds GREATER 0))
+    message(FATAL_ERROR "cycle ${i} (${outcome}) has cycle time ${seconds}")
   endif()
 endforeach()
 if(NOT out MATCHES "cycle 1: picked part [0-9]+ \\| cycle time [0-9.]+ s \\(cell clock\\) \\| compute")
   message(FATAL_ERROR "per-cycle line missing from the output")
+endif()
+if(NOT out MATCHES "truth: 0 part\\(s\\) left in the bin, 0 wrong pick\\(s\\)")
+  message(FATAL_ERROR "the summary's truth line is missing")
 endif()
