@@ -56,9 +56,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::printf("points: roi %zu fine %zu coarse %zu | hypotheses %zu screened %zu distinct %zu "
-              "full %zu accepted %zu\n",
+              "(skipped %zu) full %zu (twins tried %zu) accepted %zu\n",
               st.roiPoints, st.finePoints, st.coarsePoints, st.hypotheses, st.passedQuick,
-              st.passedDistinct, st.passedFull, st.accepted);
+              st.passedDistinct, st.skipped, st.passedFull, st.twinsTried, st.accepted);
   std::printf("floor: %s offset %.2f mm sigma %.2f mm -> cut %.2f mm above the nominal floor\n",
               st.floorMeasured ? "measured" : "not measured", st.floorOffset * 1000,
               st.floorSigma * 1000, st.floorCut * 1000);

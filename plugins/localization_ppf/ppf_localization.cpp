@@ -26,6 +26,13 @@ constexpr std::size_t kMaxModelPoints = 5000;
 // Screened hypotheses this close (fraction of the diameter, and angle) are one.
 constexpr double kRepeatDistance = 0.05;
 constexpr double kRepeatAngle = 10 * kDeg;
+// A screened hypothesis this close to an accepted pose is not refined (it would refine onto it).
+constexpr double kSkipDistance = 0.2;
+constexpr double kSkipAngle = 30 * kDeg;
+// Poses with less support than this get their upside-down twin tried; it replaces them when its
+// support is higher by the margin.
+constexpr double kTwinBelowSupport = 0.6;
+constexpr double kTwinMargin = 0.05;
 
 /// Indices of the `items` (Screened or Refined) that `keep` accepts, best support first, without
 /// those `same` as a better one: greedy non-maximum suppression over poses.
@@ -296,9 +303,9 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
   const auto& vopt = in.verify;
   lc::ClaimMask claims = view ? lc::ClaimMask(view->intrinsics()) : lc::ClaimMask();
   // Runs `work(i)` for i in [0, n) on the configured threads; false when stopped.
-  auto parallelFor = [&](std::size_t n, auto&& work) {
+  auto parallelFor = [&](std::size_t n, auto&& work, int chunk = 4) {
     std::atomic<bool> aborted{false};
-#pragma omp parallel for num_threads(s_.threads) schedule(dynamic, 4)
+#pragma omp parallel for num_threads(s_.threads) schedule(dynamic, chunk)
     for (std::size_t i = 0; i < n; ++i) {
       if (aborted.load(std::memory_order_relaxed)) continue;
       if (stop.stop_requested()) {
@@ -331,11 +338,39 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
           const auto [angle, dist] = lc::symmetricPoseDistance(a, b, fineModel_.symmetries);
           return dist < kRepeatDistance * diameter && angle < kRepeatAngle;
         });
+    // Refined best screen support first, a few at a time: a hypothesis whose screened pose is
+    // already near a pose accepted (in this pass or before) is one more of that part's many
+    // hypotheses and is skipped. Where a part shows all its faces (a sparse pile) dozens of its
+    // hypotheses pass the screen.
     std::vector<Refined> refined(distinct.size());
-    if (!parallelFor(distinct.size(), [&](std::size_t i) {
-          refined[i] = refineHypothesis(in, screened[distinct[i]].pose);
-        }))
-      return fail(ErrorCode::Aborted, "localization stopped");
+    std::vector<bool> skipped(distinct.size(), false);
+    std::vector<Pose> acceptedPoses;
+    for (const auto& d : out) acceptedPoses.push_back(d.cameraFromModel);
+    auto nearAccepted = [&](const Pose& p) {
+      return std::any_of(acceptedPoses.begin(), acceptedPoses.end(), [&](const Pose& a) {
+        const auto [angle, dist] = lc::symmetricPoseDistance(a, p, fineModel_.symmetries);
+        return dist < kSkipDistance * diameter && angle < kSkipAngle;
+      });
+    };
+    const std::size_t batchSize = 4 * static_cast<std::size_t>(std::max(1, s_.threads));
+    for (std::size_t next = 0; next < distinct.size();) {
+      std::vector<std::size_t> batch;
+      for (; next < distinct.size() && batch.size() < batchSize; ++next) {
+        if (nearAccepted(screened[distinct[next]].pose))
+          skipped[next] = true;
+        else
+          batch.push_back(next);
+      }
+      if (!parallelFor(
+              batch.size(),
+              [&](std::size_t k) {
+                refined[batch[k]] = refineHypothesis(in, screened[distinct[batch[k]]].pose);
+              },
+              1))
+        return fail(ErrorCode::Aborted, "localization stopped");
+      for (const auto i : batch)
+        if (refined[i].accepted) acceptedPoses.push_back(refined[i].pose);
+    }
     st.refineSeconds += lap();
     // Poses of one part (0.2 diameter and 30 degrees apart at most) leave the best one; only it
     // is polished and offered for acceptance.
@@ -355,6 +390,21 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
           refined[unique[k]] = polishHypothesis(in, refined[unique[k]]);
         }))
       return fail(ErrorCode::Aborted, "localization stopped");
+    // Poorly supported poses may be a part seen upside down (or upright): their twin is tried
+    // and replaces them when the scene supports it clearly better.
+    std::vector<std::size_t> doubtful;
+    for (const auto i : unique)
+      if (refined[i].check.support() < kTwinBelowSupport) doubtful.push_back(i);
+    if (!parallelFor(
+            doubtful.size(),
+            [&](std::size_t k) {
+              auto& r = refined[doubtful[k]];
+              const auto twin = flippedTwin(in, r);
+              if (twin && twin->check.support() > r.check.support() + kTwinMargin) r = *twin;
+            },
+            1))
+      return fail(ErrorCode::Aborted, "localization stopped");
+    st.twinsTried += doubtful.size();
     st.polishSeconds += lap();
     std::vector<Detection> candidates;
     for (const auto i : unique) {
@@ -366,10 +416,11 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
     st.passedQuick += static_cast<std::size_t>(
         std::count_if(screened.begin(), screened.end(), [](const Screened& x) { return x.passed; }));
     st.passedDistinct += distinct.size();
+    st.skipped += static_cast<std::size_t>(std::count(skipped.begin(), skipped.end(), true));
     if (stats) {
       std::vector<int> refinedIndex(hyps.size(), -1);
       for (std::size_t i = 0; i < distinct.size(); ++i)
-        refinedIndex[distinct[i]] = static_cast<int>(i);
+        if (!skipped[i]) refinedIndex[distinct[i]] = static_cast<int>(i);
       for (std::size_t h = 0; h < hyps.size(); ++h) {
         Stats::Trace t;
         t.voted = hyps[h].cameraFromModel;

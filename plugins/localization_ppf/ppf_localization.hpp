@@ -68,6 +68,10 @@ class PpfLocalization : public Localization {
     /// Hypotheses voted, passing the screen, distinct among those, passing the full refinement,
     /// and accepted.
     std::size_t hypotheses = 0, passedQuick = 0, passedDistinct = 0, passedFull = 0, accepted = 0;
+    /// Distinct screened hypotheses not refined: near a pose accepted before them.
+    std::size_t skipped = 0;
+    /// Poorly supported poses whose upside-down twin was tried.
+    std::size_t twinsTried = 0;
     double prepareSeconds = 0, votingSeconds = 0, screenSeconds = 0, refineSeconds = 0,
            polishSeconds = 0, acceptSeconds = 0;
     /// Every hypothesis after refinement: pose, support, violation, and the stage it reached

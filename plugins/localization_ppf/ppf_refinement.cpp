@@ -1,6 +1,9 @@
 #include "plugins/localization_ppf/ppf_refinement.hpp"
 
+#include <algorithm>
+#include <limits>
 #include <numbers>
+#include <vector>
 
 #include "plugins/localization_common/plausibility.hpp"
 
@@ -13,6 +16,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // Hypotheses seen through more than this after the coarse ICP are wrong, whatever max_violation
 // asks of the final pose: refinement rarely repairs them.
 constexpr double kScreenViolation = 0.2;
+constexpr double kSupportResolution = 0.01;
 
 bool passes(const lc::Verification& v, const RefinementInputs& in) {
   return v.support() >= in.minSupport && v.violation() <= in.maxViolation;
@@ -93,11 +97,63 @@ Refined polishHypothesis(const RefinementInputs& in, const Refined& refined) {
   }
   const auto check =
       lc::verifyPose(*in.fineModel, polished, *in.view, in.scene->fine, *in.fineGrid, in.verify);
-  if (check.support() >= r.check.support()) {
+  // The support's resolution is about a percent (a 2 mm inlier band): within it the surfaces'
+  // fit is the better judge, and the polish keeps the ICP's pose.
+  if (check.support() >= r.check.support() - kSupportResolution &&
+      check.violation() <= in.maxViolation) {
     r.pose = polished;
     r.check = check;
   }
   return r;
+}
+
+namespace {
+/// `pose` moved on a grid of `step` within +-`range` along two camera-frame axes to where the
+/// coarse model is best supported (supported - 2 x violations).
+Pose bestGridOffset(const RefinementInputs& in, const Pose& pose, const Eigen::Vector3d& a,
+                    const Eigen::Vector3d& b, double range, double step) {
+  const int n = static_cast<int>(range / step);
+  Pose best = pose;
+  int bestScore = std::numeric_limits<int>::min();
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j) {
+      Pose p = pose;
+      p.translation() += i * step * a + j * step * b;
+      const auto v = lc::verifyPose(*in.coarseModel, p, *in.view, in.scene->fine, *in.fineGrid,
+                                    in.verify);
+      if (const int score = v.supported - 2 * v.violations; score > bestScore) {
+        bestScore = score;
+        best = p;
+      }
+    }
+  return best;
+}
+}  // namespace
+
+std::optional<Refined> flippedTwin(const RefinementInputs& in, const Refined& refined) {
+  const auto& model = *in.fineModel;
+  std::optional<Refined> best;
+  std::vector<Pose> tried;
+  for (const int about : {0, 1}) {  // the model's x, then y axis
+    Pose twin = refined.pose * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::Unit(about));
+    // Under the part's symmetries the two half turns may be the same pose.
+    if (std::any_of(tried.begin(), tried.end(), [&](const Pose& t) {
+          const auto [angle, dist] = lc::symmetricPoseDistance(t, twin, model.symmetries);
+          return angle < kDeg && dist < 1e-4;
+        }))
+      continue;
+    tried.push_back(twin);
+    // Where the twin's faces meet the seen ones: across the turn axis and in depth (along the
+    // axis itself, where that is a profile's extrusion, the refinement's slide decides).
+    twin = bestGridOffset(in, twin, twin.linear().col(1 - about), twin.linear().col(2),
+                          0.5 * model.diameter, 2 * in.fineSpacing);
+    Refined r = refineHypothesis(in, twin);
+    if (!r.accepted) continue;
+    r = polishHypothesis(in, r);
+    if (r.check.support() > (best ? best->check.support() : refined.check.support()))
+      best = r;
+  }
+  return best;
 }
 
 }  // namespace pdk::plugins::localization_ppf

@@ -54,5 +54,11 @@ Screened screenHypothesis(const RefinementInputs& in, const Pose& voted);
 Refined refineHypothesis(const RefinementInputs& in, const Pose& screened);
 /// Local search by support from an accepted refinement; keeps it when the search finds no better.
 Refined polishHypothesis(const RefinementInputs& in, const Refined& refined);
+/// The pose's upside-down twin: turned half about the model's x or y axis, slid along its own
+/// z axis to the best support, then refined and polished. A part seen from one side can look the
+/// same both ways up (an upright hat's top and an upside-down hat's channel floor are both a
+/// 40 mm strip with the rest of the part out of sight), and such a wrong pose explains the rest
+/// as occluded. Returns the better supported twin that passes every check, or nullopt.
+std::optional<Refined> flippedTwin(const RefinementInputs& in, const Refined& refined);
 
 }  // namespace pdk::plugins::localization_ppf
