@@ -25,12 +25,12 @@ double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 
 std::variant<Pose, std::string> uprightGraspPose(const Pose& onPart, const cell::GraspPoint& point,
                                                  const cell::Bin& bin, double maxApproachTilt,
-                                                 double& tilt) {
+                                                 double& tilt, double maxCorrection) {
   const Eigen::Vector3d normal = onPart.linear().col(2);
   const Eigen::Vector3d down = -bin.pose.linear().col(2);
   Pose base = onPart;
   const double fromDown = angleBetween(normal, down);
-  const double correction = std::min(fromDown, point.tiltTolerance);
+  const double correction = std::min({fromDown, point.tiltTolerance, maxCorrection});
   if (correction > 1e-9) {
     const Eigen::Vector3d axis = normal.cross(down);
     if (axis.norm() > 1e-9)
@@ -41,6 +41,17 @@ std::variant<Pose, std::string> uprightGraspPose(const Pose& onPart, const cell:
     return "approach " + std::to_string(static_cast<int>(tilt / kDeg)) +
            " deg from the vertical exceeds the maximum";
   return base;
+}
+
+std::vector<double> tiltCorrections(const Pose& onPart, const cell::GraspPoint& point,
+                                    const cell::Bin& bin, double maxApproachTilt) {
+  const double fromDown = angleBetween(onPart.linear().col(2), -bin.pose.linear().col(2));
+  const double full = std::min(fromDown, point.tiltTolerance);
+  // A degree more than the least needed keeps the remainder clear of the limit.
+  const double least = std::clamp(fromDown - maxApproachTilt + kDeg, 0.0, full);
+  std::vector<double> out{full};
+  if (full - least > kDeg) out.push_back(least);
+  return out;
 }
 
 std::vector<LeanedPose> leanedVariants(const Pose& upright, const Pose& onPart,

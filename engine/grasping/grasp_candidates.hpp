@@ -14,12 +14,19 @@
 namespace pdk::grasping {
 
 /// The grasp point's pose on the part turned towards the bin's downward axis as far as its tilt
-/// tolerance allows; the remaining tilt from the vertical goes to `tilt`. A message when that
-/// remainder exceeds `maxApproachTilt` (rad).
+/// tolerance (and `maxCorrection`, rad) allows; the remaining tilt from the vertical goes to
+/// `tilt`. A message when that remainder exceeds `maxApproachTilt` (rad).
 std::variant<Pose, std::string> uprightGraspPose(const Pose& worldFromGraspPoint,
                                                  const cell::GraspPoint& point,
                                                  const cell::Bin& bin, double maxApproachTilt,
-                                                 double& tilt);
+                                                 double& tilt, double maxCorrection = 1e9);
+
+/// The corrections (rad, towards the vertical) worth trying for a grasp point: the whole tilt
+/// tolerance first (the most upright approach), then the least that brings the approach within
+/// `maxApproachTilt`, where that is smaller. Tools that must sit flat on the surface (a vacuum
+/// cup seals only a few degrees off the normal) need the second.
+std::vector<double> tiltCorrections(const Pose& worldFromGraspPoint, const cell::GraspPoint& point,
+                                    const cell::Bin& bin, double maxApproachTilt);
 
 /// A TCP pose with how far its approach tilts from the bin's downward axis.
 struct LeanedPose {

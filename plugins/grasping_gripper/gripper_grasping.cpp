@@ -228,36 +228,44 @@ void GripperGrasping::graspsFor(const ObjectPose& object, const PointCloud* worl
     int variant = 0;
     for (const auto& partPose : partPoses) {
       const Pose onPart = partPose * point.pose;
-      double tilt = 0;
-      auto upright = grasping::uprightGraspPose(onPart, point, cell_.bin, maxApproachTilt_, tilt);
-      if (auto* why = std::get_if<std::string>(&upright)) {
-        if (firstRejection.empty()) firstRejection = *why;
-        continue;
-      }
-      for (const auto& leaned : grasping::leanedVariants(std::get<Pose>(upright), onPart, point,
-                                                         cell_.bin, maxApproachTilt_)) {
-        for (const auto& tcp : grasping::wristTurnVariants(leaned.tcp, point, cell_.bin)) {
-          if (found >= maxGraspsPerPart_ || stop.stop_requested()) break;
-          std::vector<double> q;
-          if (auto why = checkCandidate(object, tcp, i, seed, q)) {
-            if (firstRejection.empty()) firstRejection = *why;
-            ++variant;
-            continue;
+      const std::size_t foundBefore = found;
+      // The most upright approach first; where the tool cannot sit on the part that tilted
+      // (a cup does not seal far off the surface normal), the least tilt the robot needs.
+      for (const double correction :
+           grasping::tiltCorrections(onPart, point, cell_.bin, maxApproachTilt_)) {
+        if (found > foundBefore) break;  // the more upright correction fits
+        double tilt = 0;
+        auto upright = grasping::uprightGraspPose(onPart, point, cell_.bin, maxApproachTilt_, tilt,
+                                                  correction);
+        if (auto* why = std::get_if<std::string>(&upright)) {
+          if (firstRejection.empty()) firstRejection = *why;
+          continue;
+        }
+        for (const auto& leaned : grasping::leanedVariants(std::get<Pose>(upright), onPart, point,
+                                                           cell_.bin, maxApproachTilt_)) {
+          for (const auto& tcp : grasping::wristTurnVariants(leaned.tcp, point, cell_.bin)) {
+            if (found >= maxGraspsPerPart_ || stop.stop_requested()) break;
+            std::vector<double> q;
+            if (auto why = checkCandidate(object, tcp, i, seed, q)) {
+              if (firstRejection.empty()) firstRejection = *why;
+              ++variant;
+              continue;
+            }
+            grasping::PickCandidate c;
+            c.grasp.objectId = object.id;
+            c.grasp.graspPointIndex = i;
+            c.grasp.tcpPose = tcp;
+            c.grasp.partInTcp = tcp.inverse() * object.pose;
+            c.grasp.approachDistance = point.approachDistance;
+            c.partScore = object.score;
+            c.occlusion = occlusion;
+            c.tilt = leaned.tilt;
+            c.priority = point.priority;
+            c.variant = variant++;
+            out.push_back(c);
+            ++found;
+            ++foundHere;
           }
-          grasping::PickCandidate c;
-          c.grasp.objectId = object.id;
-          c.grasp.graspPointIndex = i;
-          c.grasp.tcpPose = tcp;
-          c.grasp.partInTcp = tcp.inverse() * object.pose;
-          c.grasp.approachDistance = point.approachDistance;
-          c.partScore = object.score;
-          c.occlusion = occlusion;
-          c.tilt = leaned.tilt;
-          c.priority = point.priority;
-          c.variant = variant++;
-          out.push_back(c);
-          ++found;
-          ++foundHere;
         }
       }
     }

@@ -192,6 +192,33 @@ TEST(PassiveGripper, CupOverAnEdgeOrTooSmallAFaceIsRejected) {
   EXPECT_FALSE(grasps->empty()) << joined(lenient.rejections());
 }
 
+TEST(PassiveGripper, ACupOnATiltedPartTiltsOnlyAsFarAsTheRobotNeeds) {
+  // A plate tilted 50 deg, tilt tolerance 0.5 rad (29 deg), approach limit 45 deg: the whole
+  // tolerance would leave the cup 29 deg off the face, which no cup seals; 6 deg is enough for
+  // the limit and the rim still seals.
+  const auto c = demoCell({0.08, 0.08, 0.01}, kPi, 0.5);
+  PassiveGripperGrasping g;
+  ASSERT_TRUE(configure(g, c, kNoRobot));
+  GraspRequest request;
+  ObjectPose tilted;
+  tilted.id = 3;
+  tilted.score = 0.9;
+  // Tilted about y: the tool leans along the bin's long side, clear of the walls.
+  tilted.pose = c.bin.pose * poseFromXyzRpy({0, 0, 0.05}, {0, 50 * kPi / 180, 0});
+  request.objects = {tilted};
+  auto grasps = g.computeGrasps(request, {});
+  ASSERT_TRUE(grasps);
+  ASSERT_FALSE(grasps->empty()) << joined(g.rejections());
+  const Eigen::Vector3d faceNormal = tilted.pose.linear().col(2);
+  for (const auto& grasp : *grasps) {
+    const Eigen::Vector3d approach = grasp.tcpPose.linear().col(2);
+    const double offFace = std::acos(std::clamp(-approach.dot(faceNormal), -1.0, 1.0));
+    const double fromVertical = std::acos(std::clamp(-approach.z(), -1.0, 1.0));
+    EXPECT_LT(offFace, 8 * kPi / 180) << "the cup cannot seal this far off the face";
+    EXPECT_LE(fromVertical, 45 * kPi / 180 + 1e-9);
+  }
+}
+
 TEST(PassiveGripper, GraspThatWouldHitTheBinWallIsRejected) {
   const auto c = demoCell({0.06, 0.06, 0.04}, kPi, 0.0);
   PassiveGripperGrasping g;
