@@ -108,20 +108,26 @@ Refined polishHypothesis(const RefinementInputs& in, const Refined& refined) {
 }
 
 namespace {
-/// `pose` moved on a grid of `step` within +-`range` along two camera-frame axes to where the
-/// coarse model is best supported (supported - 2 x violations).
+/// The coarse model's support score at `pose`: supported - 2 x violations.
+int coarseScore(const RefinementInputs& in, const Pose& pose) {
+  const auto v =
+      lc::verifyPose(*in.coarseModel, pose, *in.view, in.scene->fine, *in.fineGrid, in.verify);
+  return v.supported - 2 * v.violations;
+}
+
+/// `pose` moved on a grid of `step` along two camera-frame axes, within centre +- range on each,
+/// to where the coarse model is best supported; `bestScore` receives its coarseScore.
 Pose bestGridOffset(const RefinementInputs& in, const Pose& pose, const Eigen::Vector3d& a,
-                    const Eigen::Vector3d& b, double range, double step) {
-  const int n = static_cast<int>(range / step);
+                    const Eigen::Vector2d& centre, const Eigen::Vector2d& range,
+                    const Eigen::Vector3d& b, double step, int& bestScore) {
+  const int na = static_cast<int>(range.x() / step), nb = static_cast<int>(range.y() / step);
   Pose best = pose;
-  int bestScore = std::numeric_limits<int>::min();
-  for (int i = -n; i <= n; ++i)
-    for (int j = -n; j <= n; ++j) {
+  bestScore = std::numeric_limits<int>::min();
+  for (int i = -na; i <= na; ++i)
+    for (int j = -nb; j <= nb; ++j) {
       Pose p = pose;
-      p.translation() += i * step * a + j * step * b;
-      const auto v = lc::verifyPose(*in.coarseModel, p, *in.view, in.scene->fine, *in.fineGrid,
-                                    in.verify);
-      if (const int score = v.supported - 2 * v.violations; score > bestScore) {
+      p.translation() += (centre.x() + i * step) * a + (centre.y() + j * step) * b;
+      if (const int score = coarseScore(in, p); score > bestScore) {
         bestScore = score;
         best = p;
       }
@@ -132,6 +138,14 @@ Pose bestGridOffset(const RefinementInputs& in, const Pose& pose, const Eigen::V
 
 std::optional<Refined> flippedTwin(const RefinementInputs& in, const Refined& refined) {
   const auto& model = *in.fineModel;
+  // The model's extent in its own frame bounds where the turned model can meet the seen faces.
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e9f), hi = Eigen::Vector3f::Constant(-1e9f);
+  for (const auto& p : model.points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Eigen::Vector3d mid = (lo + hi).cast<double>(), size = (hi - lo).cast<double>();
+  const int ownScore = coarseScore(in, refined.pose);
   std::optional<Refined> best;
   std::vector<Pose> tried;
   for (const int about : {0, 1}) {  // the model's x, then y axis
@@ -144,9 +158,18 @@ std::optional<Refined> flippedTwin(const RefinementInputs& in, const Refined& re
       continue;
     tried.push_back(twin);
     // Where the twin's faces meet the seen ones: across the turn axis and in depth (along the
-    // axis itself, where that is a profile's extrusion, the refinement's slide decides).
-    twin = bestGridOffset(in, twin, twin.linear().col(1 - about), twin.linear().col(2),
-                          0.5 * model.diameter, 2 * in.fineSpacing);
+    // axis itself, where that is a profile's extrusion, the refinement's slide decides). In the
+    // twin's frame the pose's model box [lo, hi] lies at [-hi, -lo] on these axes: the twin
+    // covers the same space moved by -(lo + hi); around that, across by up to half the box, in
+    // depth by up to all of it (a face on one side of the sheet may meet one on the other).
+    const int across = 1 - about;
+    int twinScore = 0;
+    twin = bestGridOffset(in, twin, twin.linear().col(across),
+                          Eigen::Vector2d(-mid(across), -mid(2)),
+                          Eigen::Vector2d(0.5 * size(across), size(2)), twin.linear().col(2),
+                          2 * in.fineSpacing, twinScore);
+    // Refinement seldom adds much: a twin the coarse model supports no better is not pursued.
+    if (twinScore <= ownScore) continue;
     Refined r = refineHypothesis(in, twin);
     if (!r.accepted) continue;
     r = polishHypothesis(in, r);
