@@ -204,12 +204,12 @@ class MonitorTest : public QObject {
       QVERIFY(a.worldFromCamera.isApprox(b.worldFromCamera, 1e-12));
     }
     // A wrong parameter is refused with the engine's message, nothing crashes.
-    panel.choose({loc.plugin, {{"min_visible_fraction", 7.0}}}, std::nullopt);
+    panel.choose({loc.plugin, {{"min_support", 7.0}}}, std::nullopt);  // range 0.01 to 1
     QSignalSpy done(&panel, &ReplayPanel::finishedRun);
     panel.runOnFrame();
     QTRY_VERIFY(done.count() == 1);
-    QVERIFY(!panel.lastResult() || panel.statusText().contains("min_visible_fraction"));
-    QVERIFY(panel.statusText().contains("min_visible_fraction"));
+    QVERIFY(!panel.lastResult() || panel.statusText().contains("min_support"));
+    QVERIFY(panel.statusText().contains("min_support"));
   }
 
   void pauseStopAndEmergencyStopActAtOnce() {
