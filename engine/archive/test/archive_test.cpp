@@ -413,6 +413,28 @@ TEST(PackDirectory, PacksAndUnpacksAFolder) {
   EXPECT_EQ(readArchive(dir / "again.pdk")->dataFiles, data->dataFiles);
 }
 
+TEST(PackDirectory, PacksAnotherPipelineFileWithTheFolder) {
+  TempDir dir;
+  makePipelineFolder(dir / "src");
+  auto other = test::minimalPipeline();
+  other["name"] = "the other pipeline";
+  test::writeBytes(dir / "other.json", other.dump(2));
+  ASSERT_TRUE(packDirectory(dir / "src", dir / "p.pdk", nullptr, {}, dir / "other.json"));
+  auto data = readArchive(dir / "p.pdk");
+  ASSERT_TRUE(data) << data.error().describe();
+  EXPECT_EQ(data->pipeline.name, "the other pipeline");
+  EXPECT_EQ(data->dataFiles.size(), 2u);  // the folder's models and frames, as without it
+
+  // A missing or broken pipeline file is named, and nothing is written.
+  auto status = packDirectory(dir / "src", dir / "q.pdk", nullptr, {}, dir / "none.json");
+  ASSERT_FALSE(status);
+  EXPECT_EQ(status.error().code, ErrorCode::NotFound);
+  EXPECT_NE(status.error().message.find("none.json' is missing"), std::string::npos);
+  test::writeBytes(dir / "bad.json", "{");
+  EXPECT_FALSE(packDirectory(dir / "src", dir / "q.pdk", nullptr, {}, dir / "bad.json"));
+  EXPECT_FALSE(fs::exists(dir / "q.pdk"));
+}
+
 TEST(PackDirectory, RejectsWhatDoesNotBelong) {
   TempDir dir;
   makePipelineFolder(dir / "src");
