@@ -14,6 +14,7 @@ add_library(pdk_engine SHARED
   core/heap.cpp
   geometry/mesh_loader.cpp
   geometry/pose_error.cpp
+  perception/floor_estimate.cpp
   perception/bin_floor.cpp
   grasping/grasp_candidates.cpp
   grasping/pick_order.cpp
@@ -95,7 +96,8 @@ if(PDK_BUILD_TESTS)
   target_link_libraries(test_archive PRIVATE libzip::zip)
   target_compile_definitions(test_archive PRIVATE PDK_STATIC_PLUGIN)
   pdk_engine_test(test_cell cell/test/cell_json_test.cpp cell/test/grasp_point_json_test.cpp)
-  pdk_engine_test(test_perception perception/test/bin_floor_test.cpp)
+  pdk_engine_test(test_perception perception/test/floor_estimate_test.cpp
+    perception/test/bin_floor_test.cpp)
   pdk_engine_test(test_pipeline pipeline/test/runner_test.cpp)
   target_compile_definitions(test_pipeline PRIVATE PDK_STATIC_PLUGIN)
 

@@ -6,7 +6,6 @@ add_library(pdk_localization_common STATIC
   point_grid.cpp
   model_cloud.cpp
   roi.cpp
-  floor_estimate.cpp
   scene_cloud.cpp
   icp.cpp
   verification.cpp
@@ -19,8 +18,7 @@ set_target_properties(pdk_localization_common PROPERTIES POSITION_INDEPENDENT_CO
 
 if(PDK_BUILD_TESTS)
   include(GoogleTest)
-  add_executable(test_localization_common test/localization_common_test.cpp
-                 test/floor_estimate_test.cpp)
+  add_executable(test_localization_common test/localization_common_test.cpp)
   target_link_libraries(test_localization_common PRIVATE pdk_localization_common GTest::gtest_main)
   target_compile_definitions(test_localization_common PRIVATE PDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(test_localization_common)

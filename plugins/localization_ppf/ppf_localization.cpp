@@ -8,7 +8,7 @@
 
 #include "engine/cell/cell.hpp"
 #include "engine/core/guarded.hpp"
-#include "plugins/localization_common/floor_estimate.hpp"
+#include "engine/perception/floor_estimate.hpp"
 #include "plugins/localization_common/icp.hpp"
 #include "plugins/localization_common/point_grid.hpp"
 #include "plugins/localization_common/scene_cloud.hpp"
@@ -222,11 +222,11 @@ Status PpfLocalization::configure(const nlohmann::json& params, const ServiceCon
 
 double PpfLocalization::floorCut(const Frame& frame, Stats& st) const {
   if (!s_.measureFloor) return st.floorCut = s_.floorMargin;
-  const auto floor = lc::estimateFloor(frame.cloud, bin_, frame.worldFromCamera);
+  const auto floor = perception::estimateFloor(frame.cloud, bin_, frame.worldFromCamera);
   st.floorMeasured = floor.measured;
   st.floorOffset = floor.offset;
   st.floorSigma = floor.sigma;
-  st.floorCut = lc::floorCutHeight(floor, {s_.floorSigmas, s_.minFloorMargin, s_.floorMargin});
+  st.floorCut = perception::floorCutHeight(floor, {s_.floorSigmas, s_.minFloorMargin, s_.floorMargin});
   if (!floor.measured && log_)
     log_(LogLevel::Info, "PPFLocalization: too little of the bin floor visible to measure it; "
                          "floor_margin " + std::to_string(s_.floorMargin * 1000) + " mm applies");

@@ -49,30 +49,30 @@ auto nothing = [](double, double) { return false; };
 
 }  // namespace
 
-TEST(BinFloor, RecoversAShiftedTiltedNoisyFloorUnderAPart) {
+TEST(BinOccupancy, AShiftedFloorIsMeasuredAndThePartOnItSeen) {
   SyntheticBin s;
   auto underPart = [](double x, double y) { return std::abs(x) < 0.06 && std::abs(y) < 0.04; };
-  s.addFloor(0.003, 0.01, 0.0004, underPart);
+  s.addFloor(0.003, 0.0, 0.0004, underPart);  // the floor 3 mm higher than the cell says
   s.addPatch(0, 0, 0.08, 0.028, 0.0004);
   s.finish();
-  const auto floor = perception::estimateFloor(s.frame, s.bin);
-  ASSERT_TRUE(floor);
-  EXPECT_NEAR(floor->offset, 0.003, 1e-4);
-  EXPECT_NEAR(floor->slopeX, 0.01, 1e-3);
-  EXPECT_NEAR(floor->slopeY, 0.0, 1e-3);
-  EXPECT_NEAR(floor->sigma, 0.0004, 0.00006);
-  EXPECT_NEAR(floor->heightAt(0.2, 0), 0.005, 2e-4);
+  const auto occupancy = perception::measureBinOccupancy(s.frame, s.bin);
+  ASSERT_TRUE(occupancy.floor.measured);
+  EXPECT_NEAR(occupancy.floor.offset, 0.003, 1e-4);
+  EXPECT_NEAR(occupancy.floor.sigma, 0.0004, 0.00006);
+  EXPECT_NEAR(occupancy.threshold, occupancy.floor.offset + 4 * occupancy.floor.sigma, 1e-9);
+  EXPECT_TRUE(occupancy.occupied);
+  EXPECT_NEAR(occupancy.raisedArea, 0.0064, 0.001);  // the 80 x 80 mm top
 }
 
-TEST(BinFloor, AFloorHiddenByPartsGivesNoEstimate) {
+TEST(BinOccupancy, AFloorHiddenByPartsFallsBackToTheNominalFloor) {
   SyntheticBin s;
   s.addPatch(0, 0, 0.3, 0.05, 0.0004);  // only a raised surface, no floor in the band
   s.finish();
-  EXPECT_FALSE(perception::estimateFloor(s.frame, s.bin));
   const auto occupancy = perception::measureBinOccupancy(s.frame, s.bin);
   EXPECT_TRUE(occupancy.occupied);
-  EXPECT_FALSE(occupancy.floor);
-  EXPECT_DOUBLE_EQ(occupancy.threshold, perception::OccupancyOptions{}.fallbackThreshold);
+  EXPECT_FALSE(occupancy.floor.measured);
+  EXPECT_DOUBLE_EQ(occupancy.threshold, perception::OccupancyOptions{}.cut.fallback);
+  EXPECT_NE(occupancy.describe().find("too little of the floor is visible"), std::string::npos);
 }
 
 TEST(BinOccupancy, NoiseAloneIsAnEmptyBin) {
@@ -94,7 +94,7 @@ TEST(BinOccupancy, AThinPlateLyingOnTheFloorIsSeen) {
   const auto occupancy = perception::measureBinOccupancy(s.frame, s.bin);
   EXPECT_TRUE(occupancy.occupied) << occupancy.describe();
   EXPECT_NEAR(occupancy.raisedArea, 0.0016, 0.0004);
-  EXPECT_NE(occupancy.describe().find("cm2 of surface stands more than"), std::string::npos);
+  EXPECT_NE(occupancy.describe().find("cm2 of surface stands higher than"), std::string::npos);
 }
 
 TEST(BinOccupancy, PointsOutsideTheBinDoNotCount) {

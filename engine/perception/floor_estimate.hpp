@@ -10,7 +10,7 @@
 #include "engine/core/point_cloud.hpp"
 #include "engine/core/pose.hpp"
 
-namespace pdk::plugins::localization_common {
+namespace pdk::perception {
 
 /// Which points are floor candidates.
 struct FloorBandOptions {
@@ -46,4 +46,4 @@ struct FloorCutOptions {
 /// offset + max(sigmas x sigma, minimum) when measured, else fallback.
 double floorCutHeight(const FloorEstimate& floor, const FloorCutOptions& options = {});
 
-}  // namespace pdk::plugins::localization_common
+}  // namespace pdk::perception

@@ -1,11 +1,11 @@
-#include "plugins/localization_common/floor_estimate.hpp"
+#include "engine/perception/floor_estimate.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
 
-namespace pdk::plugins::localization_common {
+namespace pdk::perception {
 
 namespace {
 
@@ -107,4 +107,4 @@ double floorCutHeight(const FloorEstimate& floor, const FloorCutOptions& options
   return floor.offset + std::max(options.sigmas * floor.sigma, options.minimum);
 }
 
-}  // namespace pdk::plugins::localization_common
+}  // namespace pdk::perception

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "plugins/localization_common/floor_estimate.hpp"
+#include "engine/perception/floor_estimate.hpp"
 
-namespace pdk::plugins::localization_common {
+namespace pdk::perception {
 namespace {
 
 // The demo cell's bin and camera: 600 x 400 mm floor at z 0.4 m, camera 1.35 m above it.
@@ -102,4 +102,4 @@ TEST(FloorEstimate, AFullBinOrNoBinIsNotMeasured) {
 }
 
 }  // namespace
-}  // namespace pdk::plugins::localization_common
+}  // namespace pdk::perception
