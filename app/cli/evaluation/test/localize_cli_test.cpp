@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -87,6 +88,7 @@ TEST(LocalizeCli, ReadsEveryCloudEncodingInMetresAndMillimetres) {
   cases.push_back({"ascii_mm.ply", {LengthUnit::Millimetres, PcdEncoding::Ascii, PlyEncoding::Ascii},
                    "mm"});
   cases.push_back({"binary.ply", {LengthUnit::Metres, PcdEncoding::Ascii, PlyEncoding::Binary}, "m"});
+  std::optional<Eigen::Vector3d> first;  // every encoding must give the same pose
   for (const auto& c : cases) {
     ASSERT_TRUE(pdk::io::writeCloud(dir / c.file, cloud, c.options)) << c.file;
     const auto json = run("--scene " + (dir / c.file).string() + " --unit " + c.unit);
@@ -96,7 +98,12 @@ TEST(LocalizeCli, ReadsEveryCloudEncodingInMetresAndMillimetres) {
     const double scale = c.unit == "mm" ? 1e-3 : 1.0;
     const Eigen::Vector3d t(m[0][3].get<double>() * scale, m[1][3].get<double>() * scale,
                             m[2][3].get<double>() * scale);
-    EXPECT_LT((t - truthPose().translation()).norm(), 0.003) << c.file;
+    // The scene sees the part's inner faces through it (no occlusion), which the refinement
+    // cannot fully explain: within 5 mm of the truth (3 % of the part's size), and the same
+    // pose, within 0.1 mm (float files, mm rounding), from every encoding.
+    EXPECT_LT((t - truthPose().translation()).norm(), 0.005) << c.file;
+    if (!first) first = t;
+    EXPECT_LT((t - *first).norm(), 1e-4) << c.file;
     Eigen::Matrix3d r;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) r(i, j) = m[i][j].get<double>();
