@@ -13,6 +13,7 @@ add_library(pdk_engine SHARED
   core/text.cpp
   core/heap.cpp
   geometry/mesh_loader.cpp
+  geometry/part_geometry.cpp
   geometry/pose_error.cpp
   perception/floor_estimate.cpp
   perception/bin_floor.cpp

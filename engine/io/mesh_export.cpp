@@ -4,15 +4,14 @@
 #include <cmath>
 #include <cstring>
 #include <map>
-#include <random>
 #include <string>
-#include <tuple>
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
 
+#include "engine/geometry/part_geometry.hpp"
 #include "engine/io/atomic_file.hpp"
 
 namespace pdk::io {
@@ -120,36 +119,7 @@ double meshDiameter(const std::vector<Eigen::Vector3f>& vertices) {
   std::vector<Eigen::Vector3d> points;
   points.reserve(vertices.size());
   for (const auto& v : vertices) points.push_back(v.cast<double>());
-  std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) {
-    return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
-  });
-  points.erase(std::unique(points.begin(), points.end()), points.end());
-  if (points.size() > 20000) {
-    // Keep the extreme points along many directions: the diameter's ends are hull vertices.
-    std::mt19937_64 rng(7);
-    std::normal_distribution<double> normal;
-    std::vector<char> keep(points.size(), 0);
-    for (int d = 0; d < 1000; ++d) {
-      const Eigen::Vector3d dir =
-          Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
-      std::size_t lo = 0, hi = 0;
-      for (std::size_t i = 1; i < points.size(); ++i) {
-        const double t = points[i].dot(dir);
-        if (t < points[lo].dot(dir)) lo = i;
-        if (t > points[hi].dot(dir)) hi = i;
-      }
-      keep[lo] = keep[hi] = 1;
-    }
-    std::vector<Eigen::Vector3d> extreme;
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (keep[i]) extreme.push_back(points[i]);
-    points = std::move(extreme);
-  }
-  double best = 0;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    for (std::size_t j = i + 1; j < points.size(); ++j)
-      best = std::max(best, (points[i] - points[j]).squaredNorm());
-  return std::sqrt(best);
+  return geometry::diameter(std::move(points));
 }
 
 }  // namespace pdk::io

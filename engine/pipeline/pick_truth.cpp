@@ -4,6 +4,7 @@
 
 #include "engine/core/text.hpp"
 #include "engine/geometry/mesh_loader.hpp"
+#include "engine/geometry/part_geometry.hpp"
 #include "engine/geometry/pose_error.hpp"
 
 namespace pdk::pipeline {
@@ -22,7 +23,8 @@ Result<PickTruth> PickTruth::fromCell(const cell::Cell& cell, const std::filesys
   PickTruth truth;
   const std::size_t stride = mesh->vertices.size() / kMaxVertices + 1;
   for (std::size_t i = 0; i < mesh->vertices.size(); i += stride) truth.vertices_.push_back(mesh->vertices[i]);
-  truth.symmetries_ = geometry::symmetryTransforms(cell.part.symmetry);
+  // 1-degree steps for a body of revolution, as BOP discretises continuous symmetries.
+  truth.symmetries_ = geometry::symmetryTransforms(cell.part.symmetry, 360);
   truth.diameter_ = geometry::diameter(truth.vertices_);
   truth.threshold_ = factor * truth.diameter_;
   return truth;

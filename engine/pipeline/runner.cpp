@@ -181,7 +181,8 @@ Status PipelineRunner::load(const cell::Cell& cell, const PipelineSpec& spec,
 
   truth_.reset();
   if (!cell_.part.mesh.empty()) {
-    // Only frames with ground truth (simulated cells) are judged; a real cell never needs it.
+    // The part model judges picks where frames carry ground truth (simulated cells) and, in any
+    // cell, gives the part's size for the avoid radius below.
     if (auto truth = PickTruth::fromCell(cell_, dataDir)) truth_ = std::move(*truth);
     else log(LogLevel::Info, "picks are not judged against ground truth: " + truth.error().message);
   }
@@ -734,10 +735,12 @@ CycleReport PipelineRunner::runCycle() {
   // A capture ahead started in a cycle that then failed would show a pile the failure may
   // have changed (a part fallen back): only a picked cycle hands its capture on.
   if (!picked) discardCaptureAhead();
-  const double perceptionSeconds = ctx.report.acquisitionSeconds + ctx.report.compute.total() -
-                                   ctx.report.hiddenPerceptionSeconds;
-  clock_ += perceptionSeconds;
-  if (simulation_) simulation_->advanceClock(perceptionSeconds);
+  // Sensor and compute time not hidden behind the previous cycle's motion.
+  const double sensorAndComputeSeconds = ctx.report.acquisitionSeconds +
+                                         ctx.report.compute.total() -
+                                         ctx.report.hiddenPerceptionSeconds;
+  clock_ += sensorAndComputeSeconds;
+  if (simulation_) simulation_->advanceClock(sensorAndComputeSeconds);
 
   if (ctx.report.outcome == CycleOutcome::NoGrasp && ctx.report.graspsConsidered == 0)
     agitateBin(ctx.report);

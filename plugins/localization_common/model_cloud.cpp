@@ -173,19 +173,6 @@ Result<ModelCloud> sampleModel(const ModelSurface& surface, double spacing,
   return m;
 }
 
-std::vector<Pose> symmetryTransforms(const cell::Symmetry& symmetry, int continuousSteps) {
-  const int n = symmetry.continuous ? std::max(1, continuousSteps)
-                                    : std::max(1, symmetry.discreteOrder);
-  std::vector<Pose> out;
-  for (int i = 0; i < n; ++i) {
-    Pose p = Pose::Identity();
-    p.linear() =
-        Eigen::AngleAxisd(2 * std::numbers::pi * i / n, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    out.push_back(p);
-  }
-  return out;
-}
-
 std::pair<double, double> symmetricPoseDistance(const Pose& a, const Pose& b,
                                                 const std::vector<Pose>& symmetries) {
   double bestAngle = 1e9, bestDist = 1e9;

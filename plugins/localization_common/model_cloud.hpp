@@ -10,6 +10,7 @@
 #include "engine/cell/cell.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/pose.hpp"
+#include "engine/geometry/part_geometry.hpp"
 
 namespace pdk::plugins::localization_common {
 
@@ -41,9 +42,8 @@ struct ModelCloud {
 Result<ModelCloud> sampleModel(const ModelSurface& surface, double spacing,
                                const cell::Symmetry& symmetry, std::uint64_t seed = 1);
 
-/// The rotations of a part symmetry about model z: n-fold gives n rotations, a continuous
-/// symmetry `continuousSteps` of them; identity first.
-std::vector<Pose> symmetryTransforms(const cell::Symmetry& symmetry, int continuousSteps = 36);
+/// The rotations of a part symmetry about model z (the engine's, engine/geometry/part_geometry).
+using geometry::symmetryTransforms;
 
 /// Smallest rotation angle (rad) and translation distance (m) between two model-to-scene poses
 /// over the part's symmetries: how far apart two detections of the same part really are.
