@@ -10,6 +10,7 @@ add_library(pdk_io SHARED
   atomic_file.cpp
   cloud_io.cpp
   pcd_header.cpp
+  sensor_view.cpp
   image_io.cpp
   frame_json.cpp
   frame_recorder.cpp
@@ -35,7 +36,8 @@ if(PDK_BUILD_TESTS)
     test/image_io_test.cpp
     test/frame_recorder_test.cpp
     test/run_recorder_test.cpp
-    test/bop_writer_test.cpp)
+    test/bop_writer_test.cpp
+    test/sensor_view_test.cpp)
   target_link_libraries(test_io PRIVATE pdk_io GTest::gtest_main)
   gtest_discover_tests(test_io DISCOVERY_TIMEOUT 60)
 endif()

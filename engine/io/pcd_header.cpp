@@ -1,5 +1,6 @@
 #include "engine/io/pcd_header.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -99,6 +100,43 @@ Status checkPcdHeader(const std::filesystem::path& path) {
   if (data.empty() || (data[0] != "ascii" && data[0] != "binary" && data[0] != "binary_compressed"))
     return bad("DATA must be ascii, binary or binary_compressed");
   return {};
+}
+
+Result<std::optional<Pose>> readPcdViewpoint(const std::filesystem::path& path, double toMetres) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fail(ErrorCode::InvalidInput, "cannot open '" + path.string() + "' for reading");
+  std::string line;
+  for (std::size_t n = 0; n < kMaxHeaderLines && std::getline(in, line); ++n) {
+    if (line.size() > kMaxLineLength) break;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto w = words(line);
+    if (w.empty()) continue;
+    if (w[0] == "DATA") break;
+    if (w[0] != "VIEWPOINT") continue;
+    double v[7];
+    bool ok = w.size() == 8;
+    for (std::size_t i = 0; ok && i < 7; ++i) {
+      try {
+        v[i] = std::stod(w[i + 1]);
+      } catch (...) {
+        ok = false;
+      }
+      ok = ok && std::isfinite(v[i]);
+    }
+    const Eigen::Quaterniond q(ok ? v[3] : 1, ok ? v[4] : 0, ok ? v[5] : 0, ok ? v[6] : 0);
+    if (!ok || std::abs(q.norm() - 1) > 1e-3)
+      return fail(ErrorCode::FormatError,
+                  "'" + path.string() + "' has a VIEWPOINT line that is not 'tx ty tz qw qx qy qz' "
+                  "with a unit quaternion: '" + line + "'; fix it or give the sensor with --viewpoint");
+    const bool isDefault = v[0] == 0 && v[1] == 0 && v[2] == 0 && q.w() == 1 && q.x() == 0 &&
+                           q.y() == 0 && q.z() == 0;
+    if (isDefault) return std::optional<Pose>{};
+    Pose p = Pose::Identity();
+    p.linear() = q.normalized().toRotationMatrix();
+    p.translation() = Eigen::Vector3d(v[0], v[1], v[2]) * toMetres;
+    return std::optional<Pose>{p};
+  }
+  return std::optional<Pose>{};
 }
 
 }  // namespace pdk::io
