@@ -15,12 +15,14 @@ add_library(pdk_engine SHARED
   geometry/mesh_loader.cpp
   geometry/part_geometry.cpp
   geometry/pose_error.cpp
+  geometry/part_surface.cpp
   perception/floor_estimate.cpp
   perception/bin_floor.cpp
   grasping/grasp_candidates.cpp
   grasping/pick_order.cpp
   grasping/scene_cloud.cpp
   grasping/tool_clearance.cpp
+  grasping/contact_geometry.cpp
   params/schema.cpp
   services/service.cpp
   plugin/registry.cpp
@@ -33,6 +35,10 @@ add_library(pdk_engine SHARED
   pipeline/reports.cpp
   pipeline/runner.cpp
   pipeline/pick_truth.cpp
+  checks/cell_check.cpp
+  checks/file_check.cpp
+  checks/part_check.cpp
+  checks/reach_check.cpp
   archive/sha256.cpp
   archive/manifest.cpp
   archive/entry_rules.cpp
@@ -119,6 +125,9 @@ if(PDK_BUILD_TESTS)
   target_link_libraries(test_robot_model PRIVATE assimp::assimp)
 
   pdk_engine_test(test_collision collision/test/collision_world_test.cpp)
+  pdk_engine_test(test_grasping grasping/test/contact_geometry_test.cpp)
+  pdk_engine_test(test_checks checks/test/cell_check_test.cpp)
+  target_compile_definitions(test_checks PRIVATE PDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   pdk_engine_test(test_motion motion/test/time_parameterization_test.cpp)
 endif()
 

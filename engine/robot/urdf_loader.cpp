@@ -162,8 +162,11 @@ Result<fs::path> resolveMeshUri(const std::string& uri, const fs::path& urdfDir,
     std::string list;
     for (const auto& t : tried) list += "\n  " + t.string();
     return fail(ErrorCode::NotFound, "mesh '" + uri + "' not found: package '" + package +
-                                         "' is not in the package search paths; add the folder "
-                                         "that contains '" +
+                                         "' is not in the package search paths; in a pipeline "
+                                         "archive, put the folder '" + package +
+                                         "/' inside it (models/" + package +
+                                         "/...; the wizard's robot import does this); for a "
+                                         "URDF on this machine, add the folder that contains '" +
                                          package + "/' to PDK_PACKAGE_PATH. Tried:" + list);
   }
   fs::path file;

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "engine/core/text.hpp"
-#include "plugins/grasping_gripper/part_surface.hpp"
+#include "engine/grasping/contact_geometry.hpp"
 
 namespace pdk::plugins::gripper {
 
@@ -87,7 +87,7 @@ ToolFit ActiveGripperGrasping::fitTool(const Pose& partFromTcp, int) const {
   ToolFit fit;
   const Pose tcpFromPart = partFromTcp.inverse();
   // Part surface between the fingers: the slab the fingers sweep when they close.
-  const auto span = jawSpan(partMesh_, tcpFromPart, fingerWidth_ / 2, -fingerLength_, 0.0);
+  const auto span = grasping::jawSpan(partMesh_, tcpFromPart, fingerWidth_ / 2, -fingerLength_, 0.0);
   if (span.plusX < 0 || span.minusX < 0) {
     fit.rejection =
         "the TCP is not between two faces of the part: nothing for the fingers to "
@@ -109,7 +109,7 @@ ToolFit ActiveGripperGrasping::fitTool(const Pose& partFromTcp, int) const {
     return fit;
   }
   // The palm must not reach the part: part surface behind the fingers within the palm.
-  if (surfaceInBox(partMesh_, tcpFromPart, Eigen::Vector2d(palmRadius_, palmRadius_), -toolLength(),
+  if (grasping::surfaceInBox(partMesh_, tcpFromPart, Eigen::Vector2d(palmRadius_, palmRadius_), -toolLength(),
                    -fingerLength_ - 1e-4)) {
     fit.rejection =
         "the part reaches past the fingers into the palm (fingers too short for this "

@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "engine/core/text.hpp"
-#include "plugins/grasping_gripper/part_surface.hpp"
+#include "engine/grasping/contact_geometry.hpp"
 
 namespace pdk::plugins::gripper {
 
@@ -105,7 +105,7 @@ Status PassiveGripperGrasping::configure(const nlohmann::json& p, const ServiceC
 ToolFit PassiveGripperGrasping::fitTool(const Pose& partFromTcp, int) const {
   ToolFit fit;
   const auto support =
-      contactSupport(partMesh_, partFromTcp.inverse(), cupRadius_, surfaceTolerance_);
+      grasping::contactSupport(partMesh_, partFromTcp.inverse(), cupRadius_, surfaceTolerance_);
   if (vacuum_ && !support.rimClosed) {
     fit.rejection = formatText(
         "the cup's rim is not sealed on the part's surface (%.0f%% of the "

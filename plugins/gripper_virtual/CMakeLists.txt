@@ -1,5 +1,5 @@
 # VirtualGripper: vacuum, magnet and parallel-jaw grippers acting on the simulated cell's parts.
-add_library(pdk_gripper_virtual_core STATIC part_surface.cpp virtual_gripper.cpp)
+add_library(pdk_gripper_virtual_core STATIC virtual_gripper.cpp)
 target_link_libraries(pdk_gripper_virtual_core PUBLIC pdk_engine)
 set_target_properties(pdk_gripper_virtual_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(pdk_gripper_virtual_core PRIVATE -Wall -Wextra)

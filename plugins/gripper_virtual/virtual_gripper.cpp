@@ -124,7 +124,7 @@ Status VirtualGripper::configure(const nlohmann::json& p, const ServiceContext& 
   surface_.reset();
   if (!cell_.part.mesh.empty()) {
     auto surface =
-        PartSurface::load(context.resolve(cell_.part.mesh), cell_.part.meshScale, "cell.part.mesh");
+        geometry::PartSurface::load(context.resolve(cell_.part.mesh), cell_.part.meshScale, "cell.part.mesh");
     if (!surface) return std::unexpected(surface.error());
     surface_ = std::move(*surface);
   } else if (log_) {
@@ -235,7 +235,7 @@ std::optional<VirtualGripper::Contact> VirtualGripper::surfaceContact(const Pose
     if (part.state != sim::PartState::InBin) continue;
     const Eigen::Vector3d local = part.pose.inverse() * point;
     if (nearest && surface_->distanceBound(local) > nearest->distance) continue;
-    const SurfaceHit hit = surface_->closest(local);
+    const geometry::SurfaceHit hit = surface_->closest(local);
     const Eigen::Vector3d normal = part.pose.linear() * hit.normal;
     Contact c{part.id, hit.distance, std::acos(std::clamp(-normal.dot(axis), -1.0, 1.0)), 0,
               part.pose};

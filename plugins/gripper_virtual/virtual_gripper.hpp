@@ -24,7 +24,7 @@
 #include "engine/params/schema.hpp"
 #include "engine/services/gripper_control.hpp"
 #include "engine/sim/simulated_cell.hpp"
-#include "plugins/gripper_virtual/part_surface.hpp"
+#include "engine/geometry/part_surface.hpp"
 
 namespace pdk::plugins {
 
@@ -66,7 +66,7 @@ class VirtualGripper : public GripperControl {
 
   cell::Cell cell_;
   std::shared_ptr<sim::SimulatedCell> simulation_;
-  std::optional<PartSurface> surface_;
+  std::optional<geometry::PartSurface> surface_;
   std::function<void(LogLevel, const std::string&)> log_;
   cell::ToolKind mode_ = cell::ToolKind::Vacuum;
   double contactTolerance_ = 0.003;

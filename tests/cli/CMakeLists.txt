@@ -18,6 +18,15 @@ add_test(NAME cli_reach
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_reach
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_reach_cli.cmake)
 
+# `pdk validate` on copies of the demo cell with one mistake each.
+add_test(NAME cli_validate
+         COMMAND ${CMAKE_COMMAND}
+                 -DPDK=$<TARGET_FILE:pdk>
+                 -DARCHIVE=${PDK_DEMO_ARCHIVE}
+                 -DPLUGIN_DIR=${PDK_BUILD_PLUGIN_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_validate
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_validate_cli.cmake)
+
 # `pdk sweep`: a parameter sweep over a small dataset made by `pdk dataset`.
 add_executable(test_sweep_cli sweep_cli_test.cpp)
 target_link_libraries(test_sweep_cli PRIVATE GTest::gtest_main)

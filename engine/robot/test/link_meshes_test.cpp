@@ -237,6 +237,7 @@ TEST(CellPackages, CellPackagePathsAndEnvironmentAreSearched) {
   EXPECT_NE(missing.error().message.find("package 'test_robot'"), std::string::npos)
       << missing.error().message;
   EXPECT_NE(missing.error().message.find("PDK_PACKAGE_PATH"), std::string::npos);
+  EXPECT_NE(missing.error().message.find("in a pipeline archive, put the folder"), std::string::npos);
 
   cell.robot.packagePaths = {"../vendor"};  // relative to the data folder
   auto viaCell = loadRobotModel(cell, dir.path / "data");

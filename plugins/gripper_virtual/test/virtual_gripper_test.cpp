@@ -10,7 +10,7 @@
 #include "engine/plugin/registry.hpp"
 #include "engine/services/gripper_control.hpp"
 #include "engine/sim/simulated_cell.hpp"
-#include "plugins/gripper_virtual/part_surface.hpp"
+#include "engine/geometry/part_surface.hpp"
 
 namespace fs = std::filesystem;
 using namespace pdk;
@@ -94,7 +94,7 @@ const Eigen::Vector3d kOnTopOfA{1.05 + 0.02, 0.01, 0.40 + 0.025 + 0.001};
 }  // namespace
 
 TEST(PartSurface, ClosestPointAndNormals) {
-  auto surface = plugins::PartSurface::load(writeBoxPart(), 0.001, "test part");
+  auto surface = geometry::PartSurface::load(writeBoxPart(), 0.001, "test part");
   ASSERT_TRUE(surface) << surface.error().describe();
   EXPECT_EQ(surface->triangleCount(), 12u);
   auto top = surface->closest({0.01, 0.02, 0.03});
@@ -104,7 +104,7 @@ TEST(PartSurface, ClosestPointAndNormals) {
   EXPECT_NEAR(side.distance, 0.01, 1e-9);
   EXPECT_TRUE(side.normal.isApprox(Eigen::Vector3d::UnitX(), 1e-9));
   EXPECT_LE(surface->distanceBound({1, 0, 0}), (surface->closest({1, 0, 0})).distance);
-  auto missing = plugins::PartSurface::load("/nonexistent/part.stl", 0.001, "cell.part.mesh");
+  auto missing = geometry::PartSurface::load("/nonexistent/part.stl", 0.001, "cell.part.mesh");
   ASSERT_FALSE(missing);
   EXPECT_EQ(missing.error().code, ErrorCode::NotFound);
 }

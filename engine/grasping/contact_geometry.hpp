@@ -8,7 +8,7 @@
 #include "engine/core/pose.hpp"
 #include "engine/geometry/mesh_loader.hpp"
 
-namespace pdk::plugins::gripper {
+namespace pdk::grasping {
 
 /// Distance along `direction` (unit) from `origin` to the nearest triangle of `mesh` in front
 /// of it (Moller-Trumbore), if any.
@@ -43,4 +43,4 @@ JawSpan jawSpan(const geometry::TriangleSoup& mesh, const Pose& tcpFromPart, dou
 bool surfaceInBox(const geometry::TriangleSoup& mesh, const Pose& tcpFromPart,
                   const Eigen::Vector2d& half, double zMin, double zMax);
 
-}  // namespace pdk::plugins::gripper
+}  // namespace pdk::grasping

@@ -1,10 +1,10 @@
-#include "plugins/grasping_gripper/part_surface.hpp"
+#include "engine/grasping/contact_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace pdk::plugins::gripper {
+namespace pdk::grasping {
 
 namespace {
 
@@ -121,4 +121,4 @@ bool surfaceInBox(const geometry::TriangleSoup& mesh, const Pose& tcpFromPart,
   return found;
 }
 
-}  // namespace pdk::plugins::gripper
+}  // namespace pdk::grasping

@@ -12,7 +12,7 @@
 
 #include "engine/core/error.hpp"
 
-namespace pdk::plugins {
+namespace pdk::geometry {
 
 /// The closest surface point to a query point.
 struct SurfaceHit {
@@ -55,4 +55,4 @@ class PartSurface {
 Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                        const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
-}  // namespace pdk::plugins
+}  // namespace pdk::geometry

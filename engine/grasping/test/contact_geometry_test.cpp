@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include "plugins/grasping_gripper/part_surface.hpp"
+#include "engine/grasping/contact_geometry.hpp"
 
 using namespace pdk;
-using namespace pdk::plugins::gripper;
+using namespace pdk::grasping;
 
 namespace {
 

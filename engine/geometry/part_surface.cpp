@@ -1,4 +1,4 @@
-#include "plugins/gripper_virtual/part_surface.hpp"
+#include "engine/geometry/part_surface.hpp"
 
 #include <limits>
 
@@ -6,7 +6,7 @@
 
 #include "engine/geometry/mesh_loader.hpp"
 
-namespace pdk::plugins {
+namespace pdk::geometry {
 
 Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                        const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
@@ -97,4 +97,4 @@ SurfaceHit PartSurface::closest(const Eigen::Vector3d& p) const {
   return best;
 }
 
-}  // namespace pdk::plugins
+}  // namespace pdk::geometry
