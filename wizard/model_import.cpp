@@ -1,9 +1,14 @@
 #include "wizard/model_import.hpp"
 
+#include <algorithm>
 #include <fstream>
-#include <regex>
+#include <map>
 #include <sstream>
 
+#include <QDomDocument>
+
+#include "engine/core/text.hpp"
+#include "engine/io/atomic_file.hpp"
 #include "engine/robot/urdf_loader.hpp"
 
 namespace pdk::wizard {
@@ -51,9 +56,44 @@ bool isPlainRelative(const std::string& uri) {
   return true;
 }
 
-const std::regex& meshAttribute() {
-  static const std::regex re(R"(filename\s*=\s*"([^"]+)\")");
-  return re;
+/// The <mesh> elements of a URDF that the URDF spec makes meshes: those in the geometry of a
+/// link's <visual> or <collision>. Extension blocks (<gazebo>, <transmission>, ...) name files
+/// too (plugins, materials) and are left alone.
+std::vector<QDomElement> linkMeshes(const QDomDocument& doc) {
+  std::vector<QDomElement> out;
+  const QDomElement robot = doc.documentElement();
+  for (auto link = robot.firstChildElement("link"); !link.isNull();
+       link = link.nextSiblingElement("link"))
+    for (const char* kind : {"visual", "collision"})
+      for (auto element = link.firstChildElement(kind); !element.isNull();
+           element = element.nextSiblingElement(kind)) {
+        const auto mesh = element.firstChildElement("geometry").firstChildElement("mesh");
+        if (!mesh.isNull() && mesh.hasAttribute("filename")) out.push_back(mesh);
+      }
+  return out;
+}
+
+Result<QDomDocument> parseXml(const std::string& text, const fs::path& file) {
+  QDomDocument doc;
+  QString message;
+  int line = 0, column = 0;
+  if (!doc.setContent(QByteArray::fromStdString(text), &message, &line, &column))
+    return fail(ErrorCode::FormatError, formatText("%s is not valid XML (line %d: %s)",
+                                                   file.string().c_str(), line,
+                                                   message.toStdString().c_str()));
+  return doc;
+}
+
+/// Where a mesh named `uri` goes inside the URDF's folder: plain relative names keep their
+/// place, package://NAME/rest goes to meshes/NAME/rest (the package layout, so that equal file
+/// names in different folders stay apart), other names to meshes/ under a unique name.
+std::string archiveName(const std::string& uri) {
+  if (isPlainRelative(uri)) return uri;
+  if (uri.starts_with("package://")) {
+    const std::string rest = uri.substr(10);
+    if (isPlainRelative(rest)) return "meshes/" + rest;
+  }
+  return {};
 }
 
 }  // namespace
@@ -76,45 +116,59 @@ Result<std::string> importUrdfFile(const fs::path& source, const fs::path& dataD
   options.packages.searchDirs = robot::packageSearchDirsFromEnvironment();
   auto description = robot::parseUrdf(*text, source.parent_path(), options);
   if (!description) return std::unexpected(description.error());
+  auto doc = parseXml(*text, source);
+  if (!doc) return std::unexpected(doc.error());
 
   const fs::path destDir = dataDir / folder / source.stem();
-  std::string rewritten;
-  std::string rest = *text;
-  std::smatch m;
-  while (std::regex_search(rest, m, meshAttribute())) {
-    const std::string uri = m[1].str();
-    auto resolved = robot::resolveMeshUri(uri, source.parent_path(), options.packages);
-    if (!resolved) return std::unexpected(resolved.error());
-    const std::string relative =
-        isPlainRelative(uri) ? uri : "meshes/" + resolved->filename().string();
-    std::error_code ec;
-    fs::create_directories((destDir / relative).parent_path(), ec);
-    if (!fs::exists(destDir / relative)) fs::copy_file(*resolved, destDir / relative, ec);
-    if (ec) return fail(ErrorCode::InvalidInput, "cannot copy the robot mesh " +
-                                                     resolved->string() + ": " + ec.message());
-    rewritten += m.prefix().str() + "filename=\"" + relative + "\"";
-    rest = m.suffix().str();
+  std::map<std::string, std::string> copied;  // URDF name -> name inside destDir
+  for (auto mesh : linkMeshes(*doc)) {
+    const std::string uri = mesh.attribute("filename").toStdString();
+    if (!copied.contains(uri)) {
+      auto resolved = robot::resolveMeshUri(uri, source.parent_path(), options.packages);
+      if (!resolved) return std::unexpected(resolved.error());
+      std::string name = archiveName(uri);
+      fs::path dest;
+      if (name.empty()) {
+        auto unique = copyUnique(*resolved, destDir / "meshes" / resolved->filename());
+        if (!unique) return std::unexpected(unique.error());
+        dest = *unique;
+      } else {
+        dest = destDir / name;
+        std::error_code ec;
+        fs::create_directories(dest.parent_path(), ec);
+        if (!fs::exists(dest)) fs::copy_file(*resolved, dest, ec);
+        if (ec) return fail(ErrorCode::InvalidInput, "cannot copy the robot mesh " +
+                                                         resolved->string() + ": " + ec.message());
+      }
+      copied[uri] = fs::relative(dest, destDir).generic_string();
+    }
+    mesh.setAttribute("filename", QString::fromStdString(copied[uri]));
   }
-  rewritten += rest;
   std::error_code ec;
   fs::create_directories(destDir, ec);
-  std::ofstream out(destDir / source.filename(), std::ios::binary);
-  out << rewritten;
-  if (!out) return fail(ErrorCode::InvalidInput, "cannot write the URDF into the archive folder");
-  return fs::relative(destDir / source.filename(), dataDir).generic_string();
+  const fs::path urdf = destDir / source.filename();
+  const QByteArray bytes = doc->toByteArray(2);
+  if (auto written = io::writeTextAtomic(urdf, std::string(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+      !written)
+    return std::unexpected(written.error());
+  return fs::relative(urdf, dataDir).generic_string();
 }
 
 std::vector<std::string> urdfMeshFiles(const fs::path& dataDir, const std::string& urdf) {
   std::vector<std::string> out;
   auto text = readText(dataDir / urdf);
   if (!text) return out;
+  auto doc = parseXml(*text, dataDir / urdf);
+  if (!doc) return out;
   const fs::path urdfDir = (dataDir / urdf).parent_path();
-  for (std::sregex_iterator it(text->begin(), text->end(), meshAttribute()), end; it != end; ++it) {
-    const std::string uri = (*it)[1].str();
+  for (const auto& mesh : linkMeshes(*doc)) {
+    const std::string uri = mesh.attribute("filename").toStdString();
     if (!isPlainRelative(uri)) continue;
     const fs::path file = urdfDir / uri;
     if (fs::is_regular_file(file)) out.push_back(fs::relative(file, dataDir).generic_string());
   }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 

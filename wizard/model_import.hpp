@@ -14,13 +14,15 @@ namespace pdk::wizard {
 Result<std::string> importMeshFile(const std::filesystem::path& source,
                                    const std::filesystem::path& dataDir, const std::string& folder);
 
-/// Copies a URDF into `dataDir`/`folder`/<urdf name>/ with every mesh it names. Relative mesh
-/// names keep their layout; package://, file:// and absolute names are copied to meshes/ and
-/// rewritten to that relative name. NotFound names a mesh that cannot be found.
+/// Copies a URDF into `dataDir`/`folder`/<urdf name>/ with every mesh its links name (the
+/// <mesh> of each <visual> and <collision>, as the URDF spec has it; <gazebo> and other extension
+/// blocks are left as they are). Relative mesh names keep their layout, package://NAME/rest goes
+/// to meshes/NAME/rest, file:// and absolute names to meshes/ (numbered when names clash), and
+/// the URDF is rewritten to those names. NotFound names a mesh that cannot be found.
 Result<std::string> importUrdfFile(const std::filesystem::path& source,
                                    const std::filesystem::path& dataDir, const std::string& folder);
 
-/// Mesh files a URDF in the staging folder names, relative to dataDir (files that exist only).
+/// Mesh files the links of a URDF in the staging folder name, relative to dataDir (files that exist only).
 std::vector<std::string> urdfMeshFiles(const std::filesystem::path& dataDir,
                                        const std::string& urdf);
 

@@ -1,5 +1,7 @@
 #include "wizard/wizard_window.hpp"
 
+#include "engine/checks/cell_check.hpp"
+
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -23,6 +25,7 @@
 
 #include "app/view/scene_view.hpp"
 #include "app/widgets/log_view.hpp"
+#include "engine/checks/cell_check.hpp"
 #include "wizard/pages/environment_page.hpp"
 #include "wizard/pages/grasp_page.hpp"
 #include "wizard/pages/poses_page.hpp"
@@ -269,6 +272,18 @@ bool WizardWindow::saveAs(const fs::path& file) {
     return false;
   }
   addRecent(file);
+  // The archive is saved either way (nothing is lost); what a run would stop on is said now,
+  // not at the run.
+  const auto issues = checks::checkCell(doc_.cell(), doc_.dataDir());
+  if (!issues.empty()) {
+    QStringList lines;
+    for (const auto& issue : issues) lines << QString::fromStdString(issue.describe());
+    report(tr("Saved %1, but a run would stop on %n problem(s); fix and save again:\n• %2", "",
+              static_cast<int>(issues.size()))
+               .arg(QString::fromStdString(file.string()), lines.join("\n• ")),
+           true);
+    return true;
+  }
   report(tr("Saved %1").arg(QString::fromStdString(file.string())), false);
   return true;
 }

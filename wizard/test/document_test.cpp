@@ -9,6 +9,8 @@
 #include "engine/plugin/registry.hpp"
 #include "engine/robot/robot_model.hpp"
 #include "wizard/document.hpp"
+#include "wizard/model_import.hpp"
+#include "wizard/test/xacro_robot.hpp"
 
 using namespace pdk;
 namespace fs = std::filesystem;
@@ -63,6 +65,44 @@ class DocumentTest : public QObject {
     auto model = doc.robotModel();
     QVERIFY2(model, qPrintable(doc.robotError()));
     QCOMPARE(model->dof(), std::size_t{6});
+  }
+
+  void xacroGeneratedUrdfImportsAsTheUrdfSpecSays() {
+    QTemporaryDir source;
+    const fs::path urdf =
+        test::writeXacroStyleRobot(kModels / "robot", fs::path(source.path().toStdString()));
+    const fs::path package = urdf.parent_path().parent_path();
+    wizard::Document doc;
+    auto imported = doc.importModel(urdf, "models/robot");
+    QVERIFY2(imported.has_value(), imported ? "" : imported.error().message.c_str());
+    const fs::path staged = doc.dataDir() / *imported;
+    const std::string text = test::readFile(staged);
+    // The gazebo plugin is not a mesh: untouched, nothing copied for it.
+    QVERIFY(text.find("filename=\"libgazebo_ros_control.so\"") != std::string::npos);
+    QVERIFY(!fs::exists(staged.parent_path() / "meshes/libgazebo_ros_control.so"));
+    // Visual and collision meshes of the same name keep their package folders and contents.
+    const fs::path meshes = staged.parent_path() / "meshes/kr20_description/meshes";
+    for (const char* kind : {"visual", "collision"}) {
+      const fs::path copy = meshes / kind / "link_1.stl";
+      QVERIFY2(fs::is_regular_file(copy), copy.c_str());
+      QCOMPARE(test::readFile(copy), test::readFile(package / "meshes" / kind / "link_1.stl"));
+    }
+    QVERIFY(text.find("filename=\"meshes/kr20_description/meshes/collision/link_1.stl\"") !=
+            std::string::npos);
+    // Every link mesh is listed for the archive: 7 links, visual and collision each.
+    QCOMPARE(wizard::urdfMeshFiles(doc.dataDir(), *imported).size(), std::size_t{14});
+    // The staged robot loads with its collision meshes from the collision folder.
+    doc.edit("robot", [&](wizard::DocumentState& s) {
+      s.cell.robot.urdf = *imported;
+      s.cell.robot.tipLink = "flange";
+    });
+    auto model = doc.robotModel();
+    QVERIFY2(model, qPrintable(doc.robotError()));
+    const auto& link1 = model->links().at(static_cast<std::size_t>(model->linkIndex("link_1")));
+    QCOMPARE(link1.collisions.front().meshFile.parent_path().filename().string(),
+             std::string("collision"));
+    QCOMPARE(link1.visuals.front().meshFile.parent_path().filename().string(),
+             std::string("visual"));
   }
 
   void importOfAMissingFileSaysSo() {

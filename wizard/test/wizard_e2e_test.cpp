@@ -1,9 +1,10 @@
 // Drives the wizard end to end like an integrator: builds the demo cell from its parts (models of
 // resources/cells/demo), places two grasp points by clicking on the part in the 3D view, chooses
 // the virtual plugins, saves; then `pdk validate` must accept the archive and `pdk run --cycles 0`
-// must empty its bin.
+// must empty its bin. The same again with the robot imported from a xacro-generated URDF package.
 
 #include <fstream>
+#include <functional>
 #include <numbers>
 
 #include <QCheckBox>
@@ -32,6 +33,7 @@
 #include "wizard/pages/steps_page.hpp"
 #include "wizard/scene_panel.hpp"
 #include "wizard/wizard_window.hpp"
+#include "wizard/test/xacro_robot.hpp"
 
 using namespace pdk;
 using nlohmann::json;
@@ -132,6 +134,27 @@ class WizardEndToEndTest : public QObject {
   }
 
   void buildsTheDemoCellAndItRuns() {
+    buildAndRun([](wizard::RobotPage* robot) {
+      const int kr20 = robot->modelBox()->findText("kr20_r1810");
+      QVERIFY2(kr20 > 0, "the bundled robot is not offered");
+      robot->modelBox()->setCurrentIndex(kr20);
+      emit robot->modelBox()->activated(kr20);
+    }, "models/robot/kr20_r1810/meshes/link_1.stl");
+  }
+
+  // A robot as ROS descriptions ship it (xacro output): package:// meshes, visual and collision
+  // meshes of equal names in different folders, <gazebo> and <transmission> blocks.
+  void buildsACellFromAXacroGeneratedUrdfAndItRuns() {
+    QTemporaryDir source;
+    const fs::path urdf =
+        test::writeXacroStyleRobot(kModels / "robot", fs::path(source.path().toStdString()));
+    buildAndRun([&](wizard::RobotPage* robot) { QVERIFY(robot->loadUrdf(urdf)); },
+                "models/robot/kr20_description/meshes/kr20_description/meshes/collision/link_1.stl");
+  }
+
+ private:
+  void buildAndRun(const std::function<void(wizard::RobotPage*)>& chooseRobot,
+                   const std::string& robotMeshInArchive) {
     wizard::WizardWindow w(registry_);
     w.setInteractive(false);
     w.show();
@@ -153,10 +176,8 @@ class WizardEndToEndTest : public QObject {
     QVERIFY(!w.next());
     QVERIFY(w.problemsText().contains("robot"));
     auto* robot = w.page<wizard::RobotPage>();
-    const int kr20 = robot->modelBox()->findText("kr20_r1810");
-    QVERIFY2(kr20 > 0, "the bundled robot is not offered");
-    robot->modelBox()->setCurrentIndex(kr20);
-    emit robot->modelBox()->activated(kr20);
+    chooseRobot(robot);
+    if (QTest::currentTestFailed()) return;
     QVERIFY2(w.document().robotModel(), qPrintable(w.document().robotError()));
     QCOMPARE(w.document().cell().robot.tipLink, std::string("flange"));
     QVERIFY(w.next());
@@ -276,10 +297,11 @@ class WizardEndToEndTest : public QObject {
     QTemporaryDir dir;
     const fs::path file = fs::path(dir.path().toStdString()) / "wizard_cell.pdk";
     QVERIFY2(w.saveAs(file), qPrintable(w.problemsText()));
+    QVERIFY2(w.problemsText().isEmpty(), qPrintable(w.problemsText()));  // the save's cell check
     QVERIFY(!w.document().isModified());
     auto saved = archive::readArchive(file);
     QVERIFY2(saved.has_value(), saved ? "" : saved.error().message.c_str());
-    QVERIFY(saved->dataFiles.contains("models/robot/kr20_r1810/meshes/link_1.stl"));
+    QVERIFY2(saved->dataFiles.contains(robotMeshInArchive), robotMeshInArchive.c_str());
     QVERIFY(saved->dataFiles.contains("models/part/hat_part.stl"));
 
     int code = 0;
@@ -299,6 +321,7 @@ class WizardEndToEndTest : public QObject {
     qInfo("%s", qPrintable(runOut.section('\n', -3)));
   }
 
+ private slots:
   void invalidParameterBlocksNext() {
     wizard::WizardWindow w(registry_);
     w.setInteractive(false);

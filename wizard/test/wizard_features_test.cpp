@@ -227,6 +227,23 @@ class WizardFeaturesTest : public QObject {
     QVERIFY((added.approach() - first.approach()).norm() < 1e-3);
   }
 
+  // Saving checks the cell the way `pdk validate` does: the archive is written (nothing lost),
+  // and what a run would stop on is shown with the fix; a fixed cell saves clean.
+  void saveSaysWhatARunWouldStopOn() {
+    wizard::WizardWindow w(registry_);
+    QVERIFY(openDemoAt<wizard::GraspPage>(w));
+    w.document().edit("unit", [](wizard::DocumentState& s) { s.cell.part.meshScale = 1; });
+    const fs::path file = fs::path(dir_.path().toStdString()) / "checked.pdk";
+    QVERIFY(w.saveAs(file));
+    QVERIFY(fs::is_regular_file(file));
+    QVERIFY2(w.problemsText().contains("cell.part.mesh_scale") &&
+                 w.problemsText().contains("set mesh_scale to 0.001"),
+             qPrintable(w.problemsText()));
+    w.document().undoStack()->undo();
+    QVERIFY(w.saveAs(file));
+    QVERIFY2(w.problemsText().isEmpty(), qPrintable(w.problemsText()));
+  }
+
  private:
   /// Shows `w` with the demo archive open at its page of type P; null when a step fails.
   template <class P>
