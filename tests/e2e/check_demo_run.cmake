@@ -1,9 +1,16 @@
-# Runs a demo archive until its bin is empty and checks the report: 13 parts picked, bin empty,
-# the simulation's truth agrees (no part left, no wrong pick), one report entry per cycle, no
-# cycle time below zero and every picking cycle's above.
+# Runs a bundled cell archive until its bin is empty and checks the report: PICKS parts picked
+# (default 13, the demo's pile), bin empty, the simulation's truth agrees (no part left, no wrong
+# pick), one report entry per cycle, no cycle time below zero and every picking cycle's above.
+# SEED (default 1) seeds the run.
+if(NOT DEFINED PICKS)
+  set(PICKS 13)
+endif()
+if(NOT DEFINED SEED)
+  set(SEED 1)
+endif()
 file(REMOVE ${REPORT})
 execute_process(
-  COMMAND ${PDK} --plugin-dir ${PLUGINS} run ${ARCHIVE} --cycles 0 --seed 1 --report ${REPORT}
+  COMMAND ${PDK} --plugin-dir ${PLUGINS} run ${ARCHIVE} --cycles 0 --seed ${SEED} --report ${REPORT}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}")
 if(NOT rc EQUAL 0)
@@ -15,8 +22,8 @@ string(JSON empty GET "${report}" bin_empty)
 string(JSON left GET "${report}" parts_left)
 string(JSON wrong GET "${report}" wrong_picks)
 string(JSON cycles LENGTH "${report}" cycles)
-if(NOT picks EQUAL 13 OR NOT empty)
-  message(FATAL_ERROR "expected 13 picks and an empty bin, got ${picks} picks, bin_empty=${empty}")
+if(NOT picks EQUAL PICKS OR NOT empty)
+  message(FATAL_ERROR "expected ${PICKS} picks and an empty bin, got ${picks} picks, bin_empty=${empty}")
 endif()
 if(NOT left EQUAL 0 OR NOT wrong EQUAL 0)
   message(FATAL_ERROR "the truth disagrees: ${left} parts left in the bin, ${wrong} wrong picks")
