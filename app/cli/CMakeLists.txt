@@ -29,6 +29,8 @@ add_executable(pdk
   cmd_dataset.cpp
   cmd_eval.cpp
   cmd_localize.cpp
+  localize/scene_units.cpp
+  localize/scene_view.cpp
   cmd_reach.cpp
   cmd_sweep.cpp
   sweep_table.cpp
@@ -65,4 +67,13 @@ if(PDK_BUILD_TESTS AND TARGET pdk_localization_ppf)
                              PDK_CLI="$<TARGET_FILE:pdk>" PDK_PLUGIN_DIR="${PDK_BUILD_PLUGIN_DIR}")
   add_dependencies(test_localize_cli pdk pdk_localization_ppf)
   gtest_discover_tests(test_localize_cli PROPERTIES TIMEOUT 600)
+  # Synthetic frames of the demo re-expressed in other frames, units and layouts.
+  add_executable(test_localize_frames_cli evaluation/test/localize_frames_cli_test.cpp)
+  target_link_libraries(test_localize_frames_cli PRIVATE pdk_evaluation GTest::gtest_main)
+  target_compile_definitions(test_localize_frames_cli PRIVATE PDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PDK_CLI="$<TARGET_FILE:pdk>" PDK_PLUGIN_DIR="${PDK_BUILD_PLUGIN_DIR}"
+    PDK_DEMO_ARCHIVE="${CMAKE_BINARY_DIR}/resources/cells/demo.pdk")
+  # `pdk dataset` renders its frames with the VirtualCapture plugin (built with the tree).
+  add_dependencies(test_localize_frames_cli pdk pdk_localization_ppf pdk_demo_archive)
+  gtest_discover_tests(test_localize_frames_cli DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endif()

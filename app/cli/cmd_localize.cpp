@@ -1,6 +1,9 @@
-// `pdk localize --model PART --scene CLOUD [--plugin NAME] [--unit mm|m] [--params JSON]`:
-// one-shot localization on files, printing the poses (4x4, model to scene, in the scene's unit)
-// with scores as JSON, best first. The scene is a PCD (ascii, binary, binary_compressed) or PLY
+// `pdk localize --model PART --scene CLOUD [--plugin NAME] [--unit auto|mm|m]
+// [--model-unit auto|mm|m] [--viewpoint auto|none|X,Y,Z] [--explain] [--params JSON]`:
+// one-shot localization on files, printing the poses (4x4, model to scene, in the scene's frame
+// and unit) with scores, the units and viewpoint used and the localizer's explanation as JSON,
+// best first. The cloud may be stored in any frame: it is re-expressed in its sensor's frame
+// (app/cli/localize/scene_view.hpp) and the poses mapped back. The scene is a PCD (ascii, binary, binary_compressed) or PLY
 // (ascii, binary) cloud, organized or not, with or without normals, or a recorded frame folder
 // (engine/io/frame_recorder.hpp); the model a CAD mesh (STL/OBJ/PLY) or a point cloud of the part.
 
@@ -14,6 +17,10 @@
 #include "engine/io/cloud_io.hpp"
 #include "engine/io/frame_json.hpp"
 #include "engine/io/frame_recorder.hpp"
+#include "engine/io/mesh_export.hpp"
+#include "engine/services/explanation.hpp"
+#include "app/cli/localize/scene_units.hpp"
+#include "app/cli/localize/scene_view.hpp"
 
 namespace pdk::cli {
 
@@ -23,53 +30,48 @@ struct LocalizeOptions {
   std::string model;
   std::string scene;
   std::string plugin = "PPFLocalization";
-  std::string unit = "m";
-  std::string modelUnit;
+  std::string unit = "auto";
+  std::string modelUnit = "auto";
+  std::string viewpoint = "auto";
+  bool explain = false;
   std::string params;
   std::string symmetry = "none";
   std::size_t frame = 1;
 };
 
-/// Pinhole intrinsics of an organized cloud from its points (u = fx x / z + cx per column, the
-/// same for rows), so verification can test free space; nullopt when the points do not fit one.
-std::optional<CameraIntrinsics> intrinsicsOf(const PointCloud& cloud) {
-  if (!cloud.isOrganized()) return std::nullopt;
-  // Least squares per axis: pixel = f * (coordinate / z) + c.
-  double sxx = 0, sx = 0, sxu = 0, su = 0, syy = 0, sy = 0, syv = 0, sv = 0;
-  std::size_t n = 0;
-  const std::size_t step = std::max<std::size_t>(1, cloud.size() / 20000);
-  for (std::size_t i = 0; i < cloud.size(); i += step) {
-    const auto& p = cloud.points[i];
-    if (!p.allFinite() || p.z() <= 0) continue;
-    const double x = p.x() / p.z(), y = p.y() / p.z();
-    const double u = double(i % cloud.width), v = double(i / cloud.width);
-    sxx += x * x, sx += x, sxu += x * u, su += u;
-    syy += y * y, sy += y, syv += y * v, sv += v;
-    ++n;
+/// Largest distance between two points of the model file, in the file's own numbers: a mesh's
+/// vertices, or a cloud's points (a model may be a scan of the part).
+double rawModelDiameter(const std::filesystem::path& path) {
+  auto mesh = io::loadIndexedMesh(path, 1.0);
+  if (mesh && !mesh->faces.empty()) return io::meshDiameter(mesh->vertices);
+  auto cloud = io::readCloud(path, {});
+  if (!cloud) {
+    if (!mesh) throw CommandError{mesh.error()};
+    throw CommandError{cloud.error()};
   }
-  if (n < 100) return std::nullopt;
-  const double dx = n * sxx - sx * sx, dy = n * syy - sy * sy;
-  if (std::abs(dx) < 1e-12 || std::abs(dy) < 1e-12) return std::nullopt;
-  CameraIntrinsics k;
-  k.width = cloud.width;
-  k.height = cloud.height;
-  k.fx = (n * sxu - sx * su) / dx;
-  k.cx = (su - k.fx * sx) / n;
-  k.fy = (n * syv - sy * sv) / dy;
-  k.cy = (sv - k.fy * sy) / n;
-  if (!(k.fx > 0 && k.fy > 0)) return std::nullopt;
-  // The fit must explain the pixels to half a pixel, else the cloud is not a pinhole image.
-  double worst = 0;
-  for (std::size_t i = 0; i < cloud.size(); i += step) {
-    const auto& p = cloud.points[i];
-    if (!p.allFinite() || p.z() <= 0) continue;
-    const auto uv = k.project(p.cast<double>());
-    worst = std::max({worst, std::abs(uv.x() - double(i % cloud.width)),
-                      std::abs(uv.y() - double(i / cloud.width))});
-  }
-  if (worst > 0.5) return std::nullopt;
-  return k;
+  std::vector<Eigen::Vector3f> points;
+  for (const auto& p : cloud->points)
+    if (p.allFinite()) points.push_back(p);
+  return io::meshDiameter(points);
 }
+
+double boxDiagonal(const PointCloud& cloud) {
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(INFINITY), hi = -lo;
+  for (const auto& p : cloud.points)
+    if (p.allFinite()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  return hi.x() >= lo.x() ? static_cast<double>((hi - lo).norm()) : 0.0;
+}
+
+std::optional<io::LengthUnit> unitOption(const std::string& text, const char* flag) {
+  if (text.empty() || text == "auto") return std::nullopt;
+  auto u = io::lengthUnitFromString(text);
+  if (!u)
+    throw CommandError{{ErrorCode::InvalidParameter,
+                        std::string(flag) + " must be auto, m or mm, not '" + text + "'"}};
+  return *u;
+}
+
+std::string unitName(io::LengthUnit u) { return u == io::LengthUnit::Millimetres ? "mm" : "m"; }
 
 cell::Symmetry parseSymmetry(const std::string& text) {
   cell::Symmetry s;
@@ -90,12 +92,33 @@ cell::Symmetry parseSymmetry(const std::string& text) {
   return s;
 }
 
-void localize(const LocalizeOptions& o, const CommonOptions& common) {
-  const auto sceneUnit = orThrow(io::lengthUnitFromString(o.unit));
-  const auto modelUnit = orThrow(io::lengthUnitFromString(o.modelUnit.empty() ? "mm" : o.modelUnit));
-  const double toScene = sceneUnit == io::LengthUnit::Millimetres ? 1000.0 : 1.0;
+/// Score margin by which a later candidate viewpoint's best pose must beat an earlier one's.
+constexpr double kClearlyBetter = 0.05;
 
+/// One run of the localizer on one candidate frame.
+struct Attempt {
+  std::vector<ObjectPose> poses;
+  nlohmann::json explanation;  ///< the plugin's account, null when it gives none
+  double seconds = 0;
+  double best() const { return poses.empty() ? -1.0 : poses.front().score; }
+};
+
+void printExplanation(const nlohmann::json& e) {
+  if (!e.is_object()) return;
+  std::cerr << "pdk: explanation: " << e.value("summary", std::string()) << "\n";
+  if (e.contains("stages"))
+    for (const auto& s : e["stages"]) {
+      std::cerr << "pdk:   " << s.value("stage", std::string()) << ":";
+      for (const auto& [key, value] : s.items())
+        if (key != "stage") std::cerr << " " << key << " " << value.dump();
+      std::cerr << "\n";
+    }
+}
+
+void localize(const LocalizeOptions& o, const CommonOptions& common) {
+  const UnitChoice given{unitOption(o.unit, "--unit"), unitOption(o.modelUnit, "--model-unit")};
   Frame frame;
+  PointCloud sceneCloud;  // a file's cloud in its own frame, metres once the unit is known
   std::error_code ec;
   const std::filesystem::path scenePath = o.scene;
   bool recorded = false;
@@ -111,59 +134,140 @@ void localize(const LocalizeOptions& o, const CommonOptions& common) {
       folder = frames[o.frame - 1];
     }
     frame = orThrow(io::readFrame(folder));
+    frame.groundTruth.reset();  // a localizer must not see the answer
     recorded = true;
+    if (given.scene && *given.scene != io::LengthUnit::Metres)
+      throw CommandError{{ErrorCode::InvalidParameter,
+                          "a recorded frame is in metres: leave --unit out for it"}};
   } else {
-    io::CloudReadOptions read;
-    read.unit = sceneUnit;
-    frame.cloud = orThrow(io::readCloud(scenePath, read));
-    if (auto k = intrinsicsOf(frame.cloud)) frame.intrinsics = *k;
+    sceneCloud = orThrow(io::readCloud(scenePath, {}));  // the file's own numbers
   }
-  frame.groundTruth.reset();  // a localizer must not see the answer
+  // Units: the given ones, checked, or the ones that make the part plausible in this scene.
+  RawSizes raw;
+  raw.modelDiameter = rawModelDiameter(o.model);
+  raw.sceneExtent = boxDiagonal(recorded ? frame.cloud : sceneCloud);
+  UnitChoice choice = given;
+  if (recorded) choice.scene = io::LengthUnit::Metres;
+  const auto units = orThrow(chooseUnits(raw, choice));
+  if (!units.note.empty() && !common.quiet) std::cerr << "pdk: note: " << units.note << "\n";
+  const double toScene = units.scene == io::LengthUnit::Millimetres ? 1000.0 : 1.0;
+
+  // The sensor's frame: the recorded camera, or found for the file's cloud.
+  SceneFrames candidates;
+  if (recorded) {
+    io::SensorView camera;
+    camera.cloudFromSensor = frame.worldFromCamera;
+    camera.source = "recorded camera";
+    candidates.frames.push_back(std::move(frame));
+    candidates.views.push_back(camera);
+    if (o.viewpoint != "auto")
+      throw CommandError{{ErrorCode::InvalidParameter,
+                          "a recorded frame has its camera: leave --viewpoint out for it"}};
+  } else {
+    for (auto& p : sceneCloud.points) p /= static_cast<float>(toScene);
+    candidates = orThrow(sceneFrames(sceneCloud, scenePath, 1.0 / toScene,
+                                     orThrow(parseViewpoint(o.viewpoint, 1.0 / toScene))));
+  }
 
   cell::Cell cell;
   cell.name = "pdk localize";
   cell.part.name = std::filesystem::path(o.model).stem().string();
   cell.part.mesh = std::filesystem::absolute(o.model).string();
-  cell.part.meshScale = modelUnit == io::LengthUnit::Millimetres ? 1e-3 : 1.0;
+  cell.part.meshScale = units.model == io::LengthUnit::Millimetres ? 1e-3 : 1.0;
   cell.part.symmetry = parseSymmetry(o.symmetry);
   cell.bin.innerSize = Eigen::Vector3d::Zero();  // no bin: nothing is cropped
+  nlohmann::json lastExplanation;
   ServiceContext context;
   context.cell = &cell;
   context.dataDir = std::filesystem::current_path();
-  context.log = [&common](LogLevel level, const std::string& line) {
+  context.log = [&common, &lastExplanation](LogLevel level, const std::string& line) {
+    if (auto e = parseExplanationLine(line)) {
+      lastExplanation = *e;
+      return;
+    }
     if (!common.quiet && level >= LogLevel::Warning) std::cerr << "pdk: " << line << "\n";
   };
   auto registry = loadPlugins(common);
   auto params = orThrow(evaluation::parseParams(o.params));
+  if (!candidates.singleView) {
+    if (params.contains("viewpoint") && params["viewpoint"] != "none")
+      throw CommandError{{ErrorCode::InvalidParameter,
+                          "--viewpoint none contradicts the viewpoint parameter in --params"}};
+    params["viewpoint"] = "none";
+  }
   auto localizer = orThrow(evaluation::createLocalizer(*registry, o.plugin, params, context));
-  std::stop_source stop;
-  const auto start = std::chrono::steady_clock::now();
-  auto poses = orThrow(localizer->localize(frame, stop.get_token()));
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Every candidate frame (two where the viewpoint was estimated: one per side of the view axis);
+  // the one whose best pose the scene supports more wins.
+  std::vector<Attempt> attempts;
+  for (const auto& f : candidates.frames) {
+    std::stop_source stop;
+    lastExplanation = nullptr;
+    const auto start = std::chrono::steady_clock::now();
+    Attempt a;
+    a.poses = orThrow(localizer->localize(f, stop.get_token()));
+    a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    a.explanation = lastExplanation;
+    attempts.push_back(std::move(a));
+  }
   localizer->disconnect();
+  // A later candidate must be clearly better: the earlier ones are the likelier sensors.
+  std::size_t chosen = 0;
+  for (std::size_t i = 1; i < attempts.size(); ++i)
+    if (attempts[i].best() > attempts[chosen].best() + kClearlyBetter) chosen = i;
+  const auto& result = attempts[chosen];
+  const auto& view = candidates.views[chosen];
+  double seconds = 0;
+  for (const auto& a : attempts) seconds += a.seconds;
 
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < poses.size(); ++i) {
+  for (std::size_t i = 0; i < result.poses.size(); ++i) {
     // Recorded frames: poses in the world frame (metres); files: model to the cloud's frame.
-    Pose p = recorded ? poses[i].pose : frame.worldFromCamera.inverse() * poses[i].pose;
-    Eigen::Matrix4d m = p.matrix();
+    Eigen::Matrix4d m = result.poses[i].pose.matrix();
     if (!recorded) m.topRightCorner<3, 1>() *= toScene;
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     for (int r = 0; r < 4; ++r)
       rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
-    list.push_back({{"rank", i + 1}, {"score", poses[i].score}, {"pose", rows}});
+    list.push_back({{"rank", i + 1}, {"score", result.poses[i].score}, {"pose", rows}});
+  }
+  const Eigen::Vector3d sensorAt = view.cloudFromSensor.translation() * (recorded ? 1.0 : toScene);
+  nlohmann::ordered_json viewpoint{
+      {"source", view.source},
+      {"single_view", candidates.singleView},
+      {"position", {sensorAt.x(), sensorAt.y(), sensorAt.z()}},
+      {"candidates_tried", attempts.size()}};
+  if (attempts.size() > 1) {
+    nlohmann::ordered_json others = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < attempts.size(); ++i)
+      if (i != chosen) others.push_back(attempts[i].best());
+    viewpoint["other_candidates_best_score"] = others;
   }
   const nlohmann::ordered_json out{
       {"plugin", o.plugin},
       {"model", o.model},
       {"scene", o.scene},
       {"frame", recorded ? "world" : "scene"},
-      {"unit", recorded ? "m" : (sceneUnit == io::LengthUnit::Millimetres ? "mm" : "m")},
-      {"points", frame.cloud.validCount()},
+      {"unit", recorded ? "m" : unitName(units.scene)},
+      {"units",
+       {{"scene", unitName(units.scene)},
+        {"model", unitName(units.model)},
+        {"scene_inferred", units.sceneInferred},
+        {"model_inferred", units.modelInferred},
+        {"part_diameter_m", units.partDiameter},
+        {"scene_extent_m", units.sceneExtent}}},
+      {"viewpoint", viewpoint},
+      {"points", candidates.frames[chosen].cloud.validCount()},
       {"seconds", seconds},
-      {"poses", list}};
+      {"poses", list},
+      {"explanation", result.explanation}};
   std::cout << out.dump(2) << "\n";
+  if (o.explain) printExplanation(result.explanation);
+  if (result.poses.empty()) {
+    std::string why = result.explanation.is_object()
+                          ? result.explanation.value("summary", std::string())
+                          : o.plugin + " gives no account of its stages";
+    std::cerr << "pdk: no pose found: " << why << " (viewpoint " << view.source << ", scene in "
+              << unitName(units.scene) << ", model in " << unitName(units.model) << ")\n";
+  }
 }
 
 }  // namespace
@@ -178,9 +282,22 @@ void addLocalizeCommand(CLI::App& app, CommonOptions& common) {
                   "Scene: PCD or PLY cloud, or a recorded frame folder (or recording + --frame)")
       ->required();
   cmd->add_option("--plugin", o->plugin, "Localization plugin")->capture_default_str();
-  cmd->add_option("--unit", o->unit, "Length unit of the scene cloud: m or mm")
+  cmd->add_option("--unit", o->unit,
+                  "Length unit of the scene cloud: m, mm, or auto (the unit that makes the part "
+                  "plausible in the scene; metres preferred)")
       ->capture_default_str();
-  cmd->add_option("--model-unit", o->modelUnit, "Length unit of the model file (default mm)");
+  cmd->add_option("--model-unit", o->modelUnit,
+                  "Length unit of the model file: mm, m, or auto (millimetres preferred)")
+      ->capture_default_str();
+  cmd->add_option("--viewpoint", o->viewpoint,
+                  "Where the sensor was, in the scene's frame and unit: auto (an organized "
+                  "cloud's fitted camera, else the PCD VIEWPOINT, else the origin when it sees "
+                  "the cloud as one view, else estimated), X,Y,Z, or none for a cloud merged "
+                  "from several views. The scene may be in any frame.")
+      ->capture_default_str();
+  cmd->add_flag("--explain", o->explain,
+                "Also print the localizer's stages (hypotheses made, screened, refined, "
+                "rejected and why) on stderr; the JSON always holds them");
   cmd->add_option("--params", o->params, "Plugin parameters: JSON object or a JSON file");
   cmd->add_option("--symmetry", o->symmetry,
                   "Part symmetry about model z: none, an order n, or continuous")

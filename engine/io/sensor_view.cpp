@@ -144,6 +144,18 @@ double densitySlope(const std::vector<Patch>& patches, const Eigen::Vector3d& ce
   return n > 10 && std::abs(d) > 1e-12 ? (n * sxy - sx * sy) / d : 0.0;
 }
 
+/// A fit within a micro-radian of a signed permutation (the camera frame itself, y and z
+/// flipped, axes swapped) and within a micrometre of the origin is taken as exactly that, so such
+/// clouds are re-expressed bit for bit and give the very same scene.
+void snapToAxes(Pose& p) {
+  Eigen::Matrix3d r = p.linear().array().round().matrix();
+  if ((r - p.linear()).cwiseAbs().maxCoeff() < 1e-6 && std::abs(r.determinant() - 1) < 1e-9 &&
+      (r.cwiseAbs().colwise().sum().array() == 1).all())
+    p.linear() = r;
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(p.translation()(i)) < 1e-6) p.translation()(i) = 0;
+}
+
 }  // namespace
 
 std::optional<SensorView> fitPinholeCamera(const PointCloud& cloud) {
@@ -214,13 +226,16 @@ std::optional<SensorView> fitPinholeCamera(const PointCloud& cloud) {
     k /= scale;
     const Eigen::Vector3d t = k.inverse() * p.col(3) / scale;
     if (std::abs(k(0, 1)) > 1e-3 * k(0, 0)) return std::nullopt;  // skewed pixels: no camera
+    // To a millionth of a pixel: fits of one camera from clouds stored in different frames
+    // differ far below it, and then give the very same intrinsics.
+    auto micro = [](double x) { return std::round(x * 1e6) / 1e6; };
     CameraIntrinsics in;
     in.width = cloud.width;
     in.height = cloud.height;
-    in.fx = k(0, 0);
-    in.fy = k(1, 1);
-    in.cx = k(0, 2);
-    in.cy = k(1, 2);
+    in.fx = micro(k(0, 0));
+    in.fy = micro(k(1, 1));
+    in.cx = micro(k(0, 2));
+    in.cy = micro(k(1, 2));
     Pose sensorFromCloud = Pose::Identity();
     sensorFromCloud.linear() = r;
     sensorFromCloud.translation() = t;
@@ -229,6 +244,7 @@ std::optional<SensorView> fitPinholeCamera(const PointCloud& cloud) {
       const Eigen::Vector3d c = sensorFromCloud * s.x;
       if (c.z() <= 0 || (in.project(c) - s.uv).cwiseAbs().maxCoeff() > 0.5) return std::nullopt;
     }
+    snapToAxes(sensorFromCloud);
     SensorView view;
     view.cloudFromSensor = sensorFromCloud.inverse();
     view.intrinsics = in;
@@ -260,13 +276,17 @@ std::array<SensorView, 2> estimateSensor(const PointCloud& cloud) {
     const Eigen::Vector3d d(rho * std::cos(golden * i), rho * std::sin(golden * i), z);
     if (const double s = orthographic(d); s > bestScore) bestScore = s, best = d;
   }
-  // Then the distance along that axis, from either side, at which the fewest are edge-on.
-  double bestDistance = 1e4 * extent;
+  // Then the distance along that axis, from either side, at which the fewest are edge-on; of
+  // distances that do about as well, the farthest (the least perspective to get wrong).
+  double bestDistance = 0, distanceScore = -1;
   for (double f : {0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 5.0, 10.0}) {
     for (double side : {1.0, -1.0}) {
       const Eigen::Vector3d d = side * best;
       const double s = scoreOf(patches, b.centroid - f * extent * d, d);
-      if (s > bestScore + 1e-9) bestScore = s, bestDistance = f * extent;
+      if (s >= distanceScore - 0.002) {
+        distanceScore = std::max(s, distanceScore);
+        bestDistance = f * extent;
+      }
     }
   }
   std::array<SensorView, 2> out;
@@ -287,8 +307,8 @@ Frame frameSeenFrom(const PointCloud& cloud, const SensorView& view) {
   Frame frame;
   frame.worldFromCamera = view.cloudFromSensor;
   const Pose sensorFromCloud = view.cloudFromSensor.inverse();
-  const Eigen::Matrix3f r = sensorFromCloud.linear().cast<float>();
-  const Eigen::Vector3f t = sensorFromCloud.translation().cast<float>();
+  const Eigen::Matrix3d r = sensorFromCloud.linear();
+  const Eigen::Vector3d t = sensorFromCloud.translation();
   const bool keepGrid = view.intrinsics && cloud.isOrganized() &&
                         view.intrinsics->width == cloud.width &&
                         view.intrinsics->height == cloud.height;
@@ -297,8 +317,9 @@ Frame frameSeenFrom(const PointCloud& cloud, const SensorView& view) {
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const bool valid = cloud.points[i].allFinite();
     if (!valid && !keepGrid) continue;
-    out.points.push_back(valid ? Eigen::Vector3f(r * cloud.points[i] + t) : cloud.points[i]);
-    if (normals) out.normals.push_back(r * cloud.normals[i]);
+    out.points.push_back(valid ? Eigen::Vector3f((r * cloud.points[i].cast<double>() + t).cast<float>())
+                               : cloud.points[i]);
+    if (normals) out.normals.push_back((r * cloud.normals[i].cast<double>()).cast<float>());
     if (intensity) out.intensity.push_back(cloud.intensity[i]);
   }
   out.width = keepGrid ? cloud.width : out.points.size();

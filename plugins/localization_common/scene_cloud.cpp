@@ -195,6 +195,8 @@ Result<Scene> prepareScene(const Frame& frame, const SceneOptions& options, std:
       scene.fine.normals.size() != scene.fine.points.size() ||
       std::any_of(scene.fine.normals.begin(), scene.fine.normals.end(),
                   [](const Eigen::Vector3f& n) { return !n.allFinite(); });
+  // Which normals were stored (and usable): without a single sensor they keep their side.
+  std::vector<bool> stored(scene.fine.size(), scene.fine.normals.size() == scene.fine.size());
   if (anyMissing) {
     const auto estimated =
         estimateNormals(scene.fine.points, options.normalRadius, Eigen::Vector3f::Zero(),
@@ -203,15 +205,19 @@ Result<Scene> prepareScene(const Frame& frame, const SceneOptions& options, std:
       scene.fine.normals = estimated;
     } else {
       for (std::size_t i = 0; i < estimated.size(); ++i)
-        if (!scene.fine.normals[i].allFinite()) scene.fine.normals[i] = estimated[i];
+        if (!scene.fine.normals[i].allFinite()) {
+          scene.fine.normals[i] = estimated[i];
+          stored[i] = false;
+        }
     }
   }
-  // Face the camera; drop points whose normal could not be found.
+  // Face the camera (views merged: only the estimated normals); drop points whose normal could
+  // not be found.
   std::size_t w = 0;
   for (std::size_t i = 0; i < scene.fine.size(); ++i) {
     Eigen::Vector3f n = scene.fine.normals[i];
     if (!n.allFinite()) continue;
-    if (n.dot(scene.fine.points[i]) > 0) n = -n;
+    if ((options.sensorAtOrigin || !stored[i]) && n.dot(scene.fine.points[i]) > 0) n = -n;
     scene.fine.points[w] = scene.fine.points[i];
     scene.fine.normals[w] = n;
     ++w;
@@ -248,6 +254,7 @@ std::optional<DepthView> DepthView::fromFrame(const Frame& frame) {
   }
   if (frame.depth.format == PixelFormat::Depth32F && frame.depth.width == k.width &&
       frame.depth.height == k.height && !frame.depth.empty()) {
+    view.pointSupport_ = !cloud.isOrganized();
     view.z_.resize(k.width * k.height);
     for (std::size_t y = 0; y < k.height; ++y)
       for (std::size_t x = 0; x < k.width; ++x) {

@@ -30,6 +30,11 @@ struct SceneOptions {
   double normalRadius = 0.004;   ///< m: neighbourhood for estimated normals
   std::optional<Roi> roi;        ///< crop; none = every valid point
   int threads = 1;               ///< for the voxel grids and the normals
+  /// True: one sensor at the origin saw the scene, every normal is turned towards it. False
+  /// (views merged): stored normals are kept as they are (each view's own orientation) and only
+  /// estimated ones are turned towards the origin, which then is a point most of the surface
+  /// faces (the caller puts the camera frame there).
+  bool sensorAtOrigin = true;
 };
 
 /// The prepared scene.
@@ -69,9 +74,14 @@ class DepthView {
     return z_[static_cast<std::size_t>(v) * k_.width + static_cast<std::size_t>(u)];
   }
   const CameraIntrinsics& intrinsics() const { return k_; }
+  /// True when the depth image came with an unorganized cloud (rendered from its points, as
+  /// `pdk localize` does for a file): verification then takes support from the scene points
+  /// near the model and only free space and occlusion from the pixels.
+  bool pointSupport() const { return pointSupport_; }
 
  private:
   CameraIntrinsics k_;
+  bool pointSupport_ = false;
   std::vector<float> z_;
 };
 

@@ -39,6 +39,16 @@ Verification verifyPose(const ModelCloud& model, const Pose& cameraFromModel,
   for (std::size_t i = 0; i < model.points.size(); ++i) {
     const Eigen::Vector3f p = r * model.points[i] + t;
     const Eigen::Vector3f n = r * model.normals[i];
+    if (!options.sensorAtOrigin) {
+      // No single viewpoint: any model point may have been measured, from either side.
+      ++v.facing;
+      const auto j = grid.nearest(p, static_cast<float>(options.inlierDistance));
+      if (j >= 0 && std::abs(scene.normals[static_cast<std::size_t>(j)].dot(n)) >= options.normalCos)
+        ++v.supported;
+      else
+        ++v.unknown;
+      continue;
+    }
     if (p.z() <= 0) continue;
     // Facing the camera, with some margin: grazing points are rarely measured.
     const float facing = n.dot(p);
@@ -51,14 +61,24 @@ Verification verifyPose(const ModelCloud& model, const Pose& cameraFromModel,
       if (u < 0 || w < 0 || u >= static_cast<int>(k.width) || w >= static_cast<int>(k.height))
         continue;
       ++v.facing;
+      // A rendered view (an unorganized cloud's nearest point per pixel) is too coarse to measure
+      // support: a scene point near the model point is, and the pixel tells free space only.
+      const bool nearPoint =
+          view->pointSupport() && [&] {
+            const auto j = grid.nearest(p, static_cast<float>(options.inlierDistance));
+            return j >= 0 && scene.normals[static_cast<std::size_t>(j)].dot(n) >= options.normalCos;
+          }();
       const float d = view->depth(u, w);
-      if (d <= 0) {
+      if (d <= 0 && !nearPoint) {
         ++v.unknown;
+        ++v.missing;
         continue;
       }
       // Compare along the viewing ray: depth difference scaled to distance.
       const float diff = (d - p.z()) * p.norm() / p.z();
-      if (std::abs(diff) <= options.inlierDistance) {
+      const bool inlier =
+          view->pointSupport() ? nearPoint : std::abs(diff) <= options.inlierDistance;
+      if (inlier) {
         if (claims && !claimNow && claims->claimed(u, w)) {
           ++v.occluded;
         } else {

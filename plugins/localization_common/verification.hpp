@@ -18,6 +18,11 @@ struct VerifyOptions {
   double inlierDistance = 0.002;    ///< m: a measurement this close supports a model point
   double freeSpaceDistance = 0.004; ///< m: a measurement this far behind the model violates it
   double normalCos = 0.5;           ///< supporting scene normals must agree this much
+  /// True: the scene was seen by one sensor at the camera frame's origin, and only the model's
+  /// surface facing it can be measured. False (a cloud merged from several views): every model
+  /// point counts, support is a scene point within inlierDistance whose normal agrees either way,
+  /// and there is no free-space test.
+  bool sensorAtOrigin = true;
 };
 
 /// What verification counted over the model's camera-facing points.
@@ -26,10 +31,21 @@ struct Verification {
   int supported = 0;   ///< measured at the model point
   int violations = 0;  ///< measured behind the model point (free space)
   int occluded = 0;    ///< measured in front of the model point (something covers it)
-  int unknown = 0;     ///< no measurement at the pixel
+  int unknown = 0;     ///< no measurement at the pixel, or one between the tolerances
+  int missing = 0;     ///< of the unknown: no measurement at all at the pixel (shadow, hole)
 
   /// supported / facing: the share of the part's visible side the scene confirms.
   double support() const { return facing > 0 ? double(supported) / facing : 0.0; }
+  /// supported / the facing points that nothing covers and the sensor measured: of what the
+  /// sensor saw where this part should be, the share that agrees with it. A part in a pile,
+  /// partly under others or in a shadow, keeps a high share; a pose whose surface lies off the
+  /// measured one (between the tolerances) or in front of it (seen through) gets a lower one.
+  /// Pixels without a measurement count neither way: a real sensor misses dark, shiny and
+  /// shadowed surface.
+  double visibleSupport() const {
+    const int seen = facing - occluded - missing;
+    return seen > 0 ? double(supported) / seen : 0.0;
+  }
   /// violations / (supported + violations): how much of the part the sensor saw through.
   double violation() const {
     return supported + violations > 0 ? double(violations) / (supported + violations) : 1.0;

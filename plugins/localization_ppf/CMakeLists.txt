@@ -2,7 +2,7 @@
 # verification, on the shared localization library.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_library(pdk_localization_ppf_core STATIC ppf_model.cpp ppf_voting.cpp ppf_refinement.cpp
-            ppf_localization.cpp)
+            ppf_localization.cpp ppf_explanation.cpp)
 target_link_libraries(pdk_localization_ppf_core PUBLIC pdk_localization_common
                       PRIVATE OpenMP::OpenMP_CXX)
 target_compile_options(pdk_localization_ppf_core PRIVATE -Wall -Wextra)
@@ -10,7 +10,7 @@ set_target_properties(pdk_localization_ppf_core PROPERTIES POSITION_INDEPENDENT_
 
 # The peer baseline: OpenCV contrib's PPF3DDetector behind the same service interface.
 find_package(OpenCV REQUIRED COMPONENTS core surface_matching)
-add_library(pdk_localization_opencv_ppf_core STATIC opencv_ppf_localization.cpp)
+add_library(pdk_localization_opencv_ppf_core STATIC opencv_ppf_localization.cpp ppf_explanation.cpp)
 target_link_libraries(pdk_localization_opencv_ppf_core PUBLIC pdk_localization_common
                       PRIVATE opencv_core opencv_surface_matching)
 target_include_directories(pdk_localization_opencv_ppf_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -4,15 +4,18 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "engine/cell/cell.hpp"
 #include "engine/core/guarded.hpp"
 #include "engine/perception/floor_estimate.hpp"
+#include "engine/services/explanation.hpp"
 #include "plugins/localization_common/icp.hpp"
 #include "plugins/localization_common/point_grid.hpp"
 #include "plugins/localization_common/scene_cloud.hpp"
 #include "plugins/localization_common/verification.hpp"
+#include "plugins/localization_ppf/ppf_explanation.hpp"
 #include "plugins/localization_ppf/ppf_refinement.hpp"
 #include "plugins/localization_ppf/ppf_voting.hpp"
 
@@ -114,6 +117,13 @@ params::Schema PpfLocalization::schema() {
           .range(0, 50).defaults(3.0).inGroup("Verification")
           .withDoc("A pose whose model surface reaches farther than this through the bin's floor "
                    "or walls cannot be physical and is rejected (cells without a bin: no check)."),
+      real("instance_ratio").withLabel("Instance bar").range(0, 1).defaults(0.8)
+          .inGroup("Verification")
+          .withDoc("A pose is reported only when its visible support (of its camera-facing "
+                   "surface that nothing covers and the sensor measured, the share the scene "
+                   "confirms) is at least this times the best pose's: poses whose surface lies "
+                   "off the measured one are dropped, the partly covered parts of a pile keep "
+                   "theirs. 0: no bar."),
       integer("max_results").withLabel("Maximum poses").range(1, 1000).defaults(100)
           .inGroup("Output").withDoc("Most poses returned, best first."),
       boolean("use_bin_roi").withLabel("Crop to the bin").defaults(true).inGroup("Region")
@@ -141,6 +151,13 @@ params::Schema PpfLocalization::schema() {
       real("min_floor_margin").withLabel("Minimum floor margin").withUnit("mm").range(0, 20)
           .defaults(1.0).inGroup("Region").isAdvanced()
           .withDoc("floor_cut measured: the cut is never closer to the measured floor than this."),
+      choice("viewpoint", {"sensor", "none"}).withLabel("Viewpoint").defaults("sensor")
+          .inGroup("Verification")
+          .withDoc("sensor: the cloud was measured by one sensor at the camera frame's origin "
+                   "looking along +z (every capture; `pdk localize` re-expresses a file's cloud in "
+                   "its sensor's frame first): normals face it, verification counts the surface "
+                   "facing it and tests free space. none: a cloud merged from several views: "
+                   "stored normals are kept, every model point counts, no free-space test."),
       integer("threads").withLabel("Threads").range(1, 64).defaults(2).isAdvanced()
           .withDoc("Threads for voting and refinement."),
   };
@@ -171,6 +188,8 @@ PpfSettings ppfSettingsFromJson(const nlohmann::json& p) {
   s.floorMargin = p.at("floor_margin").get<double>() * 1e-3;
   s.floorSigmas = p.at("floor_sigmas").get<double>();
   s.minFloorMargin = p.at("min_floor_margin").get<double>() * 1e-3;
+  s.sensorAtOrigin = p.at("viewpoint").get<std::string>() == "sensor";
+  s.instanceRatio = p.at("instance_ratio").get<double>();
   s.threads = p.at("threads").get<int>();
   return s;
 }
@@ -253,6 +272,8 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
   so.coarseSpacing = s_.samplingDistance * diameter;
   so.normalRadius = 2.5 * s_.fineSpacing;
   so.threads = s_.threads;
+  so.sensorAtOrigin = s_.sensorAtOrigin;
+  st.sensorAtOrigin = s_.sensorAtOrigin;
   if (s_.useBinRoi && hasBin_)
     so.roi = lc::binRoi(bin_, frame.worldFromCamera, s_.roiMargin, floorCut(frame, st), diameter);
   auto scene = lc::prepareScene(frame, so, stop);
@@ -276,7 +297,9 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
   // Refinement and verification of the hypotheses.
   const lc::PointGrid fineGrid(scene->fine.points, static_cast<float>(4 * s_.fineSpacing));
   const lc::PointGrid coarseGrid(scene->coarse.points, static_cast<float>(2 * so.coarseSpacing));
-  const auto view = lc::DepthView::fromFrame(frame);
+  const auto view =
+      s_.sensorAtOrigin ? lc::DepthView::fromFrame(frame) : std::optional<lc::DepthView>{};
+  st.depthView = view.has_value();
   RefinementInputs in;
   in.coarseModel = &coarseModel_;
   in.fineModel = &fineModel_;
@@ -286,6 +309,7 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
   in.view = &view;
   in.verify.inlierDistance = s_.inlierDistance;
   in.verify.freeSpaceDistance = s_.freeSpaceDistance;
+  in.verify.sensorAtOrigin = s_.sensorAtOrigin;
   in.icp = s_.icpIterations > 0;
   in.coarseIcp.iterations =
       std::max(1, static_cast<int>(std::lround(s_.icpIterations * 2.0 / 3)));
@@ -316,8 +340,26 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
     }
     return !aborted && !stop.stop_requested();
   };
+  // Records a rejected hypothesis; the best-supported one (the screen's only when nothing got
+  // further) is the one the explanation names.
+  auto reject = [&st](const std::string& reason, const lc::Verification& v, const Pose& pose,
+                      const std::string& why) {
+    ++st.rejections[reason];
+    auto& b = st.bestRejected;
+    const bool screen = reason == "screen";
+    const bool better = !b.any || (b.reason == "screen" && !screen) ||
+                        ((b.reason == "screen") == screen && v.support() > b.support);
+    if (!better) return;
+    b = {true, reason, why, v.support(), v.visibleSupport(), v.violation(), pose};
+  };
+  auto num = [](double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", x);
+    return std::string(text);
+  };
   // One pass: vote on `voteCloud`, screen every hypothesis, fully refine the distinct survivors,
   // then accept greedily (best support first) into `out`; a scene patch confirms one part only.
+  std::vector<lc::Verification> acceptChecks;  // out[i]'s check at acceptance
   auto runPass = [&](const lc::OrientedPoints& voteCloud, double minSupport) -> Status {
     auto hypotheses = voteAndCluster(*ppf_, coarseModel_, voteCloud, vo, stop);
     if (!hypotheses) return std::unexpected(hypotheses.error());
@@ -330,6 +372,13 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
         }))
       return fail(ErrorCode::Aborted, "localization stopped");
     st.screenSeconds += lap();
+    for (std::size_t h = 0; h < hyps.size(); ++h)
+      if (!screened[h].passed)
+        reject("screen", screened[h].check, screened[h].pose,
+               "after the coarse fit its support is " + num(screened[h].check.support()) +
+                   " (the screen needs " + num(0.6 * s_.minSupport) +
+                   ", 0.6 x min_support) or the sensor saw through " +
+                   num(screened[h].check.violation()) + " of it (the screen allows 0.20)");
     // Hypotheses of one part mostly meet after the coarse ICP: the best screened of them is
     // refined, the others would only repeat its work.
     const auto distinct = bestDistinct(
@@ -368,8 +417,25 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
               },
               1))
         return fail(ErrorCode::Aborted, "localization stopped");
-      for (const auto i : batch)
-        if (refined[i].accepted) acceptedPoses.push_back(refined[i].pose);
+      for (const auto i : batch) {
+        const auto& r = refined[i];
+        ++st.refined;
+        if (r.accepted) {
+          acceptedPoses.push_back(r.pose);
+        } else if (r.rejection == Rejection::Violation) {
+          reject("violation", r.check, r.pose,
+                 "the sensor saw through it: free-space violation " + num(r.check.violation()) +
+                     " is above max_violation " + num(s_.maxViolation));
+        } else if (r.rejection == Rejection::BinPenetration) {
+          reject("bin", r.check, r.pose,
+                 "it reaches through the bin's floor or walls by more than max_bin_penetration " +
+                     num(s_.maxBinPenetration * 1000) + " mm");
+        } else {
+          reject("support", r.check, r.pose,
+                 "its support " + num(r.check.support()) + " is below min_support " +
+                     num(s_.minSupport));
+        }
+      }
     }
     st.refineSeconds += lap();
     // Poses of one part (0.2 diameter and 30 degrees apart at most) leave the best one; only it
@@ -417,7 +483,7 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
         std::count_if(screened.begin(), screened.end(), [](const Screened& x) { return x.passed; }));
     st.passedDistinct += distinct.size();
     st.skipped += static_cast<std::size_t>(std::count(skipped.begin(), skipped.end(), true));
-    if (stats) {
+    if (stats && stats->collectTraces) {
       std::vector<int> refinedIndex(hyps.size(), -1);
       for (std::size_t i = 0; i < distinct.size(); ++i)
         if (!skipped[i]) refinedIndex[distinct[i]] = static_cast<int>(i);
@@ -450,12 +516,20 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
       const auto v =
           lc::verifyPose(fineModel_, c.cameraFromModel, view, scene->fine, fineGrid, vopt,
                          view ? &claims : nullptr, false);
-      if (v.support() < minSupport || v.violation() > s_.maxViolation) continue;
+      if (v.support() < minSupport || v.violation() > s_.maxViolation) {
+        reject("claimed", v, c.cameraFromModel,
+               "once the better poses' scene points are taken, its support is " +
+                   num(v.support()) + " (needs " + num(minSupport) + ") and its violation " +
+                   num(v.violation()) + " (at most " + num(s_.maxViolation) + ")");
+        continue;
+      }
       if (view)
         lc::verifyPose(fineModel_, c.cameraFromModel, view, scene->fine, fineGrid, vopt, &claims,
                        true);
       Detection d = c;
       d.score = v.support();
+      d.visible = v.visibleSupport();
+      acceptChecks.push_back(v);
       out.push_back(d);
       if (static_cast<int>(out.size()) >= s_.maxResults) break;
     }
@@ -486,18 +560,42 @@ Result<std::vector<PpfLocalization::Detection>> PpfLocalization::detect(
       return std::unexpected(r.error());
     if (out.size() == before) break;
   }
-  std::sort(out.begin(), out.end(),
+  // The instance bar: a pose counts as a part only when the scene confirms as much of what the
+  // sensor could see of it as the bar, relative to the best pose, asks.
+  double bestVisible = 0;
+  for (const auto& d : out) bestVisible = std::max(bestVisible, d.visible);
+  st.instanceBar = s_.instanceRatio * bestVisible;
+  std::vector<Detection> reported;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (out[i].visible >= st.instanceBar) {
+      reported.push_back(out[i]);
+      continue;
+    }
+    ++st.belowInstanceBar;
+    reject("instance", acceptChecks[i], out[i].cameraFromModel,
+           "below the instance bar: the scene confirms " + num(out[i].visible) +
+               " of what the sensor could see of it, under instance_ratio " +
+               num(s_.instanceRatio) + " x the best pose's " + num(bestVisible));
+  }
+  std::sort(reported.begin(), reported.end(),
             [](const Detection& a, const Detection& b) { return a.score > b.score; });
-  st.accepted = out.size();
-  return out;
+  st.accepted = reported.size();
+  return reported;
 }
 
 Result<std::vector<ObjectPose>> PpfLocalization::localize(const Frame& frame,
                                                           std::stop_token stop) {
   return guarded<std::vector<ObjectPose>>(
       "PPFLocalization", "localize", [&]() -> Result<std::vector<ObjectPose>> {
-        auto detections = detect(frame, stop);
+        Stats stats;
+        stats.collectTraces = false;
+        auto detections = detect(frame, stop, &stats);
         if (!detections) return std::unexpected(detections.error());
+        if (log_) {
+          const auto explanation = explainDetection(stats, s_, *detections);
+          log_(LogLevel::Info, "PPFLocalization: " + explanation.at("summary").get<std::string>());
+          log_(LogLevel::Debug, explanationLine("PPFLocalization", explanation));
+        }
         std::vector<ObjectPose> poses;
         for (std::size_t i = 0; i < detections->size(); ++i) {
           ObjectPose o;

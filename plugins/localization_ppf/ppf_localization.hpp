@@ -4,6 +4,7 @@
 // through. The part model is trained from the cell's CAD mesh (or a cloud of the part).
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -41,6 +42,8 @@ struct PpfSettings {
   double floorMargin = 0.005;       ///< m above the nominal floor: fixed cut, or the fallback
   double floorSigmas = 4;           ///< measured cut: noise sigmas above the measured floor
   double minFloorMargin = 0.001;    ///< m: measured cut at least this above the measured floor
+  bool sensorAtOrigin = true;       ///< viewpoint "sensor"; false: "none" (views merged)
+  double instanceRatio = 0.8;       ///< reported: visible support at least this x the best's
   int threads = 2;
 };
 
@@ -58,6 +61,7 @@ class PpfLocalization : public Localization {
     int votes = 0;          ///< votes of the pose cluster
     double occluded = 0;    ///< share of the camera-facing model surface something covers
     double unknown = 0;     ///< share with no measurement or one between the tolerances
+    double visible = 0;     ///< supported share of the facing surface nothing covers
   };
   /// What each stage of detect() kept, for tuning and diagnostics.
   struct Stats {
@@ -72,6 +76,23 @@ class PpfLocalization : public Localization {
     std::size_t skipped = 0;
     /// Poorly supported poses whose upside-down twin was tried.
     std::size_t twinsTried = 0;
+    /// Hypotheses fully refined (distinct, not skipped), and accepted poses dropped below the
+    /// instance bar (instance_ratio x the best visible support, `instanceBar`).
+    std::size_t refined = 0, belowInstanceBar = 0;
+    double instanceBar = 0;
+    /// Whether verification had a depth view (free-space test) and a sensor at the origin.
+    bool depthView = false, sensorAtOrigin = true;
+    /// Rejected hypotheses by reason: "screen", "support", "violation", "bin", "claimed",
+    /// "instance".
+    std::map<std::string, std::size_t> rejections;
+    /// The best-supported hypothesis that was not reported, and why.
+    struct Rejected {
+      bool any = false;
+      std::string reason;  ///< a key of `rejections`
+      std::string why;     ///< in words, with the numbers
+      double support = 0, visibleSupport = 0, violation = 0;
+      Pose cameraFromModel = Pose::Identity();
+    } bestRejected;
     double prepareSeconds = 0, votingSeconds = 0, screenSeconds = 0, refineSeconds = 0,
            polishSeconds = 0, acceptSeconds = 0;
     /// Every hypothesis after refinement: pose, support, violation, and the stage it reached
@@ -87,6 +108,7 @@ class PpfLocalization : public Localization {
       double screenSupport = 0;           ///< support after the coarse ICP
     };
     std::vector<Trace> traces;
+    bool collectTraces = true;  ///< false: `traces` stays empty
   };
   /// The detections behind localize(), best first; `stats` (optional) receives the stages.
   Result<std::vector<Detection>> detect(const Frame& frame, std::stop_token stop,

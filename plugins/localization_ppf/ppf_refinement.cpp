@@ -62,7 +62,11 @@ Refined refineHypothesis(const RefinementInputs& in, const Pose& screened) {
   r.check = verify(pose);
   // A near miss (ICP stopped a few degrees off in the clutter) gets a coarser search by support
   // before it is judged; clearly wrong poses are not worth it.
+  auto failed = [&in](const lc::Verification& v) {
+    return v.violation() > in.maxViolation ? Rejection::Violation : Rejection::Support;
+  };
   if (!passes(r.check, in)) {
+    r.rejection = failed(r.check);
     if (r.check.support() < 0.75 * in.minSupport || r.check.violation() > 1.5 * kScreenViolation)
       return r;
     const Pose rescued = lc::refineBySupport(model, pose, view, fine, grid, in.verify,
@@ -71,11 +75,14 @@ Refined refineHypothesis(const RefinementInputs& in, const Pose& screened) {
     if (!passes(check, in)) return r;
     r.pose = pose = rescued;
     r.check = check;
+    r.rejection = Rejection::None;
   }
   // Physically impossible: through the bin's floor or walls.
   if (in.bin &&
-      lc::binPenetration(*in.fineModel, in.worldFromCamera * pose, *in.bin) > in.maxBinPenetration)
+      lc::binPenetration(*in.fineModel, in.worldFromCamera * pose, *in.bin) > in.maxBinPenetration) {
+    r.rejection = Rejection::BinPenetration;
     return r;
+  }
   r.accepted = true;
   return r;
 }

@@ -42,12 +42,16 @@ struct Screened {
   bool passed = false;  ///< worth the full refinement
 };
 
+/// Why the full refinement rejected a hypothesis.
+enum class Rejection { None, Support, Violation, BinPenetration };
+
 /// A hypothesis after the full refinement.
 struct Refined {
   Pose fineFit = Pose::Identity();  ///< after fine ICP (and the slide)
   Pose pose = Pose::Identity();     ///< final
   localization_common::Verification check;
   bool accepted = false;  ///< passes support, violation and the bin check
+  Rejection rejection = Rejection::None;  ///< the first check it failed, when not accepted
 };
 
 Screened screenHypothesis(const RefinementInputs& in, const Pose& voted);
