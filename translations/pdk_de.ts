@@ -159,6 +159,18 @@
         <source>part</source>
         <translation>das Teil</translation>
     </message>
+    <message>
+        <source>Size: %1 x %2 x %3 mm</source>
+        <translation>Größe: %1 x %2 x %3 mm</translation>
+    </message>
+    <message>
+        <source> — very small: is the CAD drawn in another unit?</source>
+        <translation> — sehr klein: ist das CAD in einer anderen Einheit gezeichnet?</translation>
+    </message>
+    <message>
+        <source> — very large: is the CAD drawn in another unit?</source>
+        <translation> — sehr groß: ist das CAD in einer anderen Einheit gezeichnet?</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -209,6 +221,50 @@
     <message>
         <source>Random seed</source>
         <translation>Zufallsstartwert</translation>
+    </message>
+    <message>
+        <source>Capture the next frame during the drop</source>
+        <translation>Nächstes Bild während der Ablage aufnehmen</translation>
+    </message>
+    <message>
+        <source>Capture and localize while the robot is out of the camera&apos;s view (from the step marked view_clear): perception hides behind motion.</source>
+        <translation>Aufnehmen und lokalisieren, während der Roboter außerhalb der Kamerasicht ist (ab dem mit view_clear markierten Schritt): die Wahrnehmung läuft während der Bewegung.</translation>
+    </message>
+    <message>
+        <source>Shake the bin when nothing can be picked</source>
+        <translation>Behälter rütteln, wenn nichts gegriffen werden kann</translation>
+    </message>
+    <message>
+        <source>A vibrator on a robot controller output shakes the pile when parts are found but none has a grasp left, or parts lie in the bin that the localizer does not find.</source>
+        <translation>Ein Rüttler an einem Ausgang der Robotersteuerung lockert den Haufen, wenn Teile gefunden werden, aber keines mehr greifbar ist, oder wenn Teile im Behälter liegen, die die Lokalisierung nicht findet.</translation>
+    </message>
+    <message>
+        <source>Vibrator output</source>
+        <translation>Ausgang des Rüttlers</translation>
+    </message>
+    <message>
+        <source>The robot controller output wired to the vibrator.</source>
+        <translation>Der Ausgang der Robotersteuerung, an dem der Rüttler hängt.</translation>
+    </message>
+    <message>
+        <source>Shake duration</source>
+        <translation>Rütteldauer</translation>
+    </message>
+    <message>
+        <source>Shakes without a pick before the run ends</source>
+        <translation>Rüttelvorgänge ohne Griff bis zum Ende des Laufs</translation>
+    </message>
+    <message>
+        <source>When parts lie in the bin but none is found</source>
+        <translation>Wenn Teile im Behälter liegen, aber keines gefunden wird</translation>
+    </message>
+    <message>
+        <source>Such cycles in a row before the run stops</source>
+        <translation>Solche Zyklen hintereinander bis zum Halt</translation>
+    </message>
+    <message>
+        <source>Raised area that means the bin is not empty</source>
+        <translation>Erhabene Fläche, ab der der Behälter nicht leer ist</translation>
     </message>
 </context>
 <context>
@@ -1137,6 +1193,14 @@
         <source>Use the standard cycle</source>
         <translation>Standardzyklus verwenden</translation>
     </message>
+    <message>
+        <source>Recovery:</source>
+        <translation>Wiederanlauf:</translation>
+    </message>
+    <message>
+        <source>Edit the recovery settings</source>
+        <translation>Wiederanlauf bearbeiten</translation>
+    </message>
 </context>
 <context>
     <name>pdk::wizard::ToolPage</name>
@@ -1290,6 +1354,16 @@
     <message>
         <source>The cell has changes that are not saved. Save them first?</source>
         <translation>Die Zelle hat ungespeicherte Änderungen. Zuerst speichern?</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %1, but a run would stop on %n problem(s); fix and save again:
+• %2</source>
+        <translation>
+            <numerusform>%1 gespeichert, aber ein Lauf würde an %n Problem halten; beheben und erneut speichern:
+• %2</numerusform>
+            <numerusform>%1 gespeichert, aber ein Lauf würde an %n Problemen halten; beheben und erneut speichern:
+• %2</numerusform>
+        </translation>
     </message>
 </context>
 </TS>

@@ -159,6 +159,18 @@
         <source>part</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Size: %1 x %2 x %3 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> — very small: is the CAD drawn in another unit?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> — very large: is the CAD drawn in another unit?</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -208,6 +220,50 @@
     </message>
     <message>
         <source>Random seed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Capture the next frame during the drop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Capture and localize while the robot is out of the camera&apos;s view (from the step marked view_clear): perception hides behind motion.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shake the bin when nothing can be picked</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A vibrator on a robot controller output shakes the pile when parts are found but none has a grasp left, or parts lie in the bin that the localizer does not find.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vibrator output</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot controller output wired to the vibrator.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shake duration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shakes without a pick before the run ends</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>When parts lie in the bin but none is found</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Such cycles in a row before the run stops</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Raised area that means the bin is not empty</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1136,6 +1192,14 @@
         <source>Use the standard cycle</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Recovery:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit the recovery settings</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>pdk::wizard::ToolPage</name>
@@ -1289,6 +1353,14 @@
     <message>
         <source>The cell has changes that are not saved. Save them first?</source>
         <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %1, but a run would stop on %n problem(s); fix and save again:
+• %2</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 </TS>

@@ -159,6 +159,18 @@
         <source>part</source>
         <translation>la pieza</translation>
     </message>
+    <message>
+        <source>Size: %1 x %2 x %3 mm</source>
+        <translation>Tamaño: %1 x %2 x %3 mm</translation>
+    </message>
+    <message>
+        <source> — very small: is the CAD drawn in another unit?</source>
+        <translation> — muy pequeño: ¿está el CAD dibujado en otra unidad?</translation>
+    </message>
+    <message>
+        <source> — very large: is the CAD drawn in another unit?</source>
+        <translation> — muy grande: ¿está el CAD dibujado en otra unidad?</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -209,6 +221,50 @@
     <message>
         <source>Random seed</source>
         <translation>Semilla aleatoria</translation>
+    </message>
+    <message>
+        <source>Capture the next frame during the drop</source>
+        <translation>Capturar la siguiente imagen durante la descarga</translation>
+    </message>
+    <message>
+        <source>Capture and localize while the robot is out of the camera&apos;s view (from the step marked view_clear): perception hides behind motion.</source>
+        <translation>Capturar y localizar mientras el robot está fuera de la vista de la cámara (desde el paso marcado view_clear): la percepción se oculta tras el movimiento.</translation>
+    </message>
+    <message>
+        <source>Shake the bin when nothing can be picked</source>
+        <translation>Agitar el contenedor cuando no se puede coger nada</translation>
+    </message>
+    <message>
+        <source>A vibrator on a robot controller output shakes the pile when parts are found but none has a grasp left, or parts lie in the bin that the localizer does not find.</source>
+        <translation>Un vibrador en una salida del controlador del robot agita la pila cuando se encuentran piezas pero ninguna tiene agarre, o hay piezas en el contenedor que la localización no encuentra.</translation>
+    </message>
+    <message>
+        <source>Vibrator output</source>
+        <translation>Salida del vibrador</translation>
+    </message>
+    <message>
+        <source>The robot controller output wired to the vibrator.</source>
+        <translation>La salida del controlador del robot conectada al vibrador.</translation>
+    </message>
+    <message>
+        <source>Shake duration</source>
+        <translation>Duración de la agitación</translation>
+    </message>
+    <message>
+        <source>Shakes without a pick before the run ends</source>
+        <translation>Agitaciones sin agarre antes de terminar</translation>
+    </message>
+    <message>
+        <source>When parts lie in the bin but none is found</source>
+        <translation>Cuando hay piezas en el contenedor pero no se encuentra ninguna</translation>
+    </message>
+    <message>
+        <source>Such cycles in a row before the run stops</source>
+        <translation>Ciclos así seguidos antes de parar</translation>
+    </message>
+    <message>
+        <source>Raised area that means the bin is not empty</source>
+        <translation>Área elevada a partir de la cual el contenedor no está vacío</translation>
     </message>
 </context>
 <context>
@@ -1137,6 +1193,14 @@
         <source>Use the standard cycle</source>
         <translation>Usar el ciclo estándar</translation>
     </message>
+    <message>
+        <source>Recovery:</source>
+        <translation>Recuperación:</translation>
+    </message>
+    <message>
+        <source>Edit the recovery settings</source>
+        <translation>Editar la recuperación</translation>
+    </message>
 </context>
 <context>
     <name>pdk::wizard::ToolPage</name>
@@ -1290,6 +1354,16 @@
     <message>
         <source>The cell has changes that are not saved. Save them first?</source>
         <translation>La celda tiene cambios sin guardar. ¿Guardarlos primero?</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %1, but a run would stop on %n problem(s); fix and save again:
+• %2</source>
+        <translation>
+            <numerusform>%1 guardado, pero una ejecución se detendría en %n problema; corríjalo y guarde de nuevo:
+• %2</numerusform>
+            <numerusform>%1 guardado, pero una ejecución se detendría en %n problemas; corríjalos y guarde de nuevo:
+• %2</numerusform>
+        </translation>
     </message>
 </context>
 </TS>

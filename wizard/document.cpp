@@ -73,10 +73,17 @@ void Document::reset() {
   state_.cell.bin.pose.translation() = Eigen::Vector3d(1.0, 0.0, 0.4);
   state_.pipeline.name = "new pipeline";
   state_.pipeline.steps = pipeline::standardSteps();
+  // As good as the demo: capture ahead during the drop, and a bin shake when nothing can be
+  // picked (the steps page turns it off for a cell without a vibrator).
+  state_.pipeline.cycle.captureAhead = true;
+  state_.pipeline.agitation = pipeline::BinAgitation{};
+  state_.pipeline.unrecognised.action = pipeline::UnrecognisedAction::Shake;
   filePath_.clear();
   undo_.clear();
+  urdfRobot_.reset();
   robot_.reset();
   robotKey_.clear();
+  tcpKey_.clear();
   emit changed();
   emit titleChanged();
 }
@@ -91,8 +98,10 @@ Status Document::open(const fs::path& archive) {
   state_ = {loaded->cell, loaded->pipeline};
   filePath_ = archive;
   undo_.clear();
+  urdfRobot_.reset();
   robot_.reset();
   robotKey_.clear();
+  tcpKey_.clear();
   emit changed();
   emit titleChanged();
   return {};
@@ -166,18 +175,26 @@ Result<std::string> Document::importModel(const fs::path& source, const std::str
 
 void Document::rebuildRobot() const {
   const auto& c = state_.cell;
-  const std::string key = cell::toJson(c)["robot"].dump() + cell::toJson(c)["tool"]["tcp"].dump();
-  if (key == robotKey_) return;
-  robotKey_ = key;
-  robot_.reset();
-  robotError_.clear();
-  if (c.robot.urdf.empty()) return;
-  auto model = robot::loadRobotModel(c, dataDir());
-  if (!model) {
-    robotError_ = QString::fromStdString(model.error().message);
-    return;
+  const std::string key = cell::toJson(c)["robot"].dump();
+  if (key != robotKey_) {
+    robotKey_ = key;
+    tcpKey_.clear();
+    urdfRobot_.reset();
+    robot_.reset();
+    robotError_.clear();
+    if (c.robot.urdf.empty()) return;
+    ++robotLoads_;
+    auto model = robot::loadRobotModel(c, dataDir());
+    if (!model) {
+      robotError_ = QString::fromStdString(model.error().message);
+      return;
+    }
+    urdfRobot_ = *model;
   }
-  robot_ = *model;
+  const std::string tcp = cell::toJson(c)["tool"]["tcp"].dump();
+  if (!urdfRobot_ || tcp == tcpKey_) return;
+  tcpKey_ = tcp;
+  robot_ = urdfRobot_->withTool(c.tool.flangeFromTcp);
 }
 
 std::shared_ptr<const robot::RobotModel> Document::robotModel() const {

@@ -77,6 +77,8 @@ class Document : public QObject {
   /// error is in robotError()). Rebuilt when the robot or tool changes.
   std::shared_ptr<const robot::RobotModel> robotModel() const;
   QString robotError() const { return robotError_; }
+  /// How often the URDF was read (for the tests: edits that do not touch the robot read none).
+  int robotLoads() const { return robotLoads_; }
 
   QUndoStack* undoStack() { return &undo_; }
   /// True when there are changes since the last open or save.
@@ -98,8 +100,13 @@ class Document : public QObject {
   QUndoStack undo_;
   std::unique_ptr<QTemporaryDir> staging_;
   std::filesystem::path filePath_;
+  /// The robot as its URDF gives it, reloaded only when cell.robot changes; robot_ is it with
+  /// the tool's TCP, which changes cheaply (typing in the TCP fields reloads nothing).
+  mutable std::shared_ptr<const robot::RobotModel> urdfRobot_;
   mutable std::shared_ptr<const robot::RobotModel> robot_;
   mutable std::string robotKey_;
+  mutable std::string tcpKey_;
+  mutable int robotLoads_ = 0;
   mutable QString robotError_;
 };
 

@@ -42,14 +42,22 @@ ScenePanel::~ScenePanel() {
 }
 
 void ScenePanel::onDocumentChanged() {
+  // Only what the 3D view draws: names, masses and poses shown elsewhere reload nothing, so
+  // typing in those fields does not read every mesh again at each key.
   nlohmann::json key = cell::toJson(doc_.cell());
   key["part"].erase("grasp_points");
   key.erase("home_joints");
   key.erase("drop_joints");
+  key.erase("name");
+  key.erase("frames");
+  for (const char* section : {"part", "tool"}) key[section].erase("name");
+  key["part"].erase("mass");
+  key["camera"].erase("model");
   key["data"] = doc_.dataDir().string();
   const std::string text = key.dump();
   if (text != loadedKey_) {
     loadedKey_ = text;
+    ++sceneLoads_;
     auto shown = scene_->setCell(doc_.cell(), doc_.dataDir());
     problems_ = shown ? QString() : QString::fromStdString(shown.error().message);
     if (auto model = doc_.robotModel()) scene_->setRobotModel(model);

@@ -48,6 +48,8 @@ class ScenePanel : public QWidget {
   gui::TcpHandle* tcpHandle() const { return handle_; }
   /// What the view could not load (missing meshes, a bad URDF), empty when all is shown.
   QString loadProblems() const { return problems_; }
+  /// How often the cell was loaded into the view (for the tests: a name edit loads nothing).
+  int sceneLoads() const { return sceneLoads_; }
 
  signals:
   /// A click on a mesh: point and outward surface normal (part frame in showPart mode).
@@ -69,6 +71,7 @@ class ScenePanel : public QWidget {
   std::vector<double> joints_;
   bool customJoints_ = false;
   bool framedOnce_ = false;
+  int sceneLoads_ = 0;
 };
 
 }  // namespace pdk::wizard

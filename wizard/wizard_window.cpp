@@ -138,8 +138,9 @@ void WizardWindow::buildPages() {
   add(scene, new EnvironmentPage(doc_, *scene_));
   add(scene, new SectionPage(binSection(), doc_, *scene_));
   add(scene, new RobotPage(doc_, *scene_));
-  add(scene, new PosesPage(doc_, *scene_));
+  // The tool before the poses: the poses page shows and drags the tool's TCP, not the flange's.
   add(scene, new ToolPage(doc_, *scene_));
+  add(scene, new PosesPage(doc_, *scene_));
   add(scene, new SectionPage(cameraSection(), doc_, *scene_));
   add(scene, new SectionPage(partSection(), doc_, *scene_));
   auto* grasps = addStep(tr("2. Grasp points"));

@@ -6,6 +6,7 @@
 
 #include "app/cli/cli_common.hpp"
 #include "engine/archive/archive.hpp"
+#include "engine/checks/cell_check.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/run_recorder.hpp"
 #include "engine/pipeline/runner.hpp"
@@ -21,6 +22,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;
   std::optional<double> speed;
   bool verbose = false;
+  bool noCheck = false;
   std::string record;  ///< --record DIR: frames and events for offline replay
 };
 
@@ -71,6 +73,19 @@ void run(const RunOptions& o, const CommonOptions& common) {
   }
   auto registry = loadPlugins(common);
   auto loaded = orThrow(archive::openArchive(o.archive));
+  // Mistakes in the cell stop here, named, not cycles later as "the bin is empty".
+  if (!o.noCheck) {
+    const auto issues = checks::checkCell(loaded.cell, loaded.dataDir);
+    if (!issues.empty()) {
+      std::string all;
+      for (const auto& issue : issues) all += "\n  " + issue.describe();
+      throw CommandError{{ErrorCode::InvalidParameter,
+                          o.archive + ": the cell has " + std::to_string(issues.size()) +
+                              (issues.size() == 1 ? " problem" : " problems") +
+                              " a run would stop on (fix them, or run anyway with --no-check):" +
+                              all}};
+    }
+  }
   auto spec = loaded.pipeline;
   if (o.seed) spec.cycle.seed = *o.seed;
   if (o.speed) spec.cycle.speedOverride = *o.speed;
@@ -78,7 +93,9 @@ void run(const RunOptions& o, const CommonOptions& common) {
   pipeline::PipelineRunner runner(registry);
   runner.addObserver([&](const pipeline::Event& e) {
     if (e.type == pipeline::EventType::Fault) std::cout << "  fault: " << e.message << "\n";
-    else if (o.verbose && e.type == pipeline::EventType::Log) std::cout << "  " << e.message << "\n";
+    else if (e.type == pipeline::EventType::Log &&
+             (o.verbose || e.message.starts_with("warning: ") || e.message.starts_with("error: ")))
+      std::cout << "  " << e.message << "\n";  // warnings carry the cause of an empty answer
   });
   std::shared_ptr<io::RunRecorder> recorder;
   if (!o.record.empty()) {
@@ -128,6 +145,8 @@ void addRunCommand(CLI::App& app, CommonOptions& common) {
   cmd->add_option("--seed", o->seed, "Override the pipeline's seed");
   cmd->add_option("--speed", o->speed, "Override the speed in percent (1..100)")->check(CLI::Range(1.0, 100.0));
   cmd->add_flag("-v,--verbose", o->verbose, "Print the engine's log lines");
+  cmd->add_flag("--no-check", o->noCheck,
+                "Run without checking the cell first (files, part size, grasp points, reach)");
   cmd->add_option("--record", o->record,
                   "Record every frame (DIR/frames/) and event (DIR/events.jsonl) for offline replay "
                   "with ReplayCapture");

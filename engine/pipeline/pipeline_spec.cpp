@@ -132,8 +132,8 @@ Result<PipelineSpec> pipelineFromJson(const Json& json) {
   }
 
   auto cycle = root.optional("cycle");
-  spec.cycle.maxGraspAttempts = cycle.optional("max_grasp_attempts").integer(5);
-  spec.cycle.maxConsecutiveFailures = cycle.optional("max_consecutive_failures").integer(3);
+  spec.cycle.maxGraspAttempts = cycle.optional("max_grasp_attempts").integer(spec.cycle.maxGraspAttempts);
+  spec.cycle.maxConsecutiveFailures = cycle.optional("max_consecutive_failures").integer(spec.cycle.maxConsecutiveFailures);
   spec.cycle.speedOverride = cycle.optional("speed_override").number(100);
   spec.cycle.planningBudgetMs = cycle.optional("planning_budget_ms").integer(2000);
   spec.cycle.binClearance = cycle.optional("bin_clearance").number(0.15);

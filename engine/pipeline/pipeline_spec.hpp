@@ -51,8 +51,8 @@ struct ActionStep {
 
 /// Cycle-level settings.
 struct CycleSettings {
-  int maxGraspAttempts = 5;         ///< grasps tried for planning before the cycle gives up
-  int maxConsecutiveFailures = 3;   ///< failed cycles in a row before the run faults
+  int maxGraspAttempts = 24;        ///< grasps tried for planning before the cycle gives up
+  int maxConsecutiveFailures = 4;   ///< failed cycles in a row before the run faults
   double speedOverride = 100;       ///< percent of the robot's limits
   int planningBudgetMs = 2000;      ///< per motion
   double binClearance = 0.15;       ///< m above the bin's rim for the above-pick pose

@@ -109,6 +109,7 @@ void PipelineRunner::log(LogLevel level, const std::string& message) {
     deferredLogs_.emplace_back(level, message);
     return;
   }
+  if (level == LogLevel::Warning) lastWarning_ = message;
   Event e;
   e.type = EventType::Log;
   e.message = (level == LogLevel::Warning ? "warning: " : level == LogLevel::Error ? "error: " : "") + message;
@@ -560,6 +561,7 @@ bool PipelineRunner::chooseGrasp(CycleContext& ctx) {
   request.avoidObjectIds = avoided;
   request.robotState = *state;
   const auto start = Clock::now();
+  lastWarning_.clear();
   auto grasps = grasping_->computeGrasps(request, stopSource_.get_token());
   ctx.report.compute.grasping = secondsSince(start);
   if (!grasps) {
@@ -574,7 +576,9 @@ bool PipelineRunner::chooseGrasp(CycleContext& ctx) {
   setActivity(Activity::Planning);
   ctx.worldCloud = toWorld(*ctx.frame);
   std::set<std::int64_t> tried;
-  std::string lastFailure = "no grasp candidate for the found parts";
+  // An empty answer: the grasping service's own warning says which check rejected what.
+  std::string lastFailure = lastWarning_.empty() ? "no grasp candidate for the found parts"
+                                                 : lastWarning_;
   for (const auto& grasp : *grasps) {
     if (ctx.report.graspsConsidered >= spec_.cycle.maxGraspAttempts) break;
     if (avoided.contains(grasp.objectId)) continue;
@@ -761,7 +765,11 @@ CycleReport PipelineRunner::runCycle() {
                      (ctx.report.message.empty() ? "" : ": " + ctx.report.message);
   emit(std::move(finished));
   if (consecutiveFailures_ >= spec_.cycle.maxConsecutiveFailures && state_ != CycleState::Faulted) {
-    fault(ctx.report, {ErrorCode::PlanningFailed, std::to_string(consecutiveFailures_) + " cycles in a row failed"},
+    fault(ctx.report,
+          {ErrorCode::PlanningFailed, std::to_string(consecutiveFailures_) +
+                                          " cycles in a row failed; the last: " +
+                                          std::string(toString(ctx.report.outcome)) +
+                                          (ctx.report.message.empty() ? "" : ", " + ctx.report.message)},
           "Check the grasp points, the bin position and the robot's reach, then reset.");
   }
   return ctx.report;

@@ -160,6 +160,9 @@ class PipelineRunner {
   double aheadOverlapSeconds_ = 0;
   std::mutex deferredMutex_;
   std::vector<std::pair<LogLevel, std::string>> deferredLogs_;
+  /// The last warning a service logged on the worker: the cause of an empty answer, which the
+  /// cycle's one-line outcome then names.
+  std::string lastWarning_;
   std::optional<PickTruth> truth_;  ///< judges picks where frames carry ground truth
   double clock_ = 0;
   bool loaded_ = false;

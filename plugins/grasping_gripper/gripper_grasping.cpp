@@ -312,8 +312,19 @@ Result<std::vector<Grasp>> GripperGrasping::computeGrasps(const GraspRequest& re
   }
   if (stop.stop_requested()) return fail(ErrorCode::Aborted, "grasp computation stopped");
   if (world_) world_->setSceneCloud(nullptr);
-  if (log_)
+  if (log_) {
     for (const auto& why : rejections_) log_(LogLevel::Debug, "grasp rejected: " + why);
+    // No grasp at all: say why at warning level, so the cycle's outcome names it.
+    if (candidates.empty() && !rejections_.empty()) {
+      std::string summary;
+      for (std::size_t i = 0; i < std::min<std::size_t>(rejections_.size(), 2); ++i)
+        summary += (i ? "; " : "") + rejections_[i];
+      if (rejections_.size() > 2)
+        summary += formatText(" (and %zu more; -v lists them)", rejections_.size() - 2);
+      log_(LogLevel::Warning, formatText("no grasp for the %zu part(s) found: ",
+                                         request.objects.size()) + summary);
+    }
+  }
   return grasping::orderGrasps(order_, std::move(candidates), cell_.bin);
 }
 

@@ -1,6 +1,7 @@
 # CLI test of `pdk validate` on cells with one mistake each (run with cmake -P).
 #   -DPDK=<pdk executable> -DARCHIVE=<demo archive> -DPLUGIN_DIR=<plugins> -DWORK_DIR=<scratch>
-# The demo validates "ok"; each broken copy fails with exit code 1 and names the field and the fix.
+# The demo validates "ok"; each broken copy fails with exit code 1 and names the field and the fix,
+# and `pdk run` refuses a broken cell before its first cycle.
 
 foreach(var PDK ARCHIVE PLUGIN_DIR WORK_DIR)
   if(NOT DEFINED ${var})
@@ -72,6 +73,18 @@ set(home_out_of_limits_expect "cell.home_joints[1]: " "outside its limits" "teac
 broken(home_out_of_limits home_joints 1 3.0)
 set(drop_in_collision_expect "cell.drop_joints: " "collides" "teach a pose clear")
 broken(drop_in_collision drop_joints 1 1.2)
+
+# `pdk run` checks the cell first: the wrong unit stops it before the first cycle, named.
+execute_process(COMMAND "${PDK}" --plugin-dir "${PLUGIN_DIR}" run "${WORK_DIR}/part_mm_as_m.pdk"
+                        --cycles 1
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+check("run of part_mm_as_m: exit code ${rc}, expected 1" rc EQUAL 1)
+foreach(fragment "cell.part.mesh_scale: " "set mesh_scale to 0.001" "--no-check")
+  string(FIND "${err}" "${fragment}" at)
+  check("run of part_mm_as_m: '${fragment}' not in: ${err}" NOT at EQUAL -1)
+endforeach()
+string(FIND "${out}" "cycle 1" at)
+check("run of part_mm_as_m ran a cycle: ${out}" at EQUAL -1)
 
 if(failures)
   list(LENGTH failures n)

@@ -208,6 +208,8 @@ void PosesPage::rebuildControls() {
 }
 
 void PosesPage::refresh() {
+  // Undo, redo or another archive: a message about an earlier drag no longer holds.
+  drag_->hide();
   rebuildControls();
   const auto q = currentJoints();
   for (std::size_t i = 0; i < spins_.size(); ++i) {

@@ -10,6 +10,7 @@
 
 #include "app/widgets/schema_form.hpp"
 #include "engine/cell/cell_json.hpp"
+#include "engine/geometry/mesh_loader.hpp"
 #include "wizard/scene_panel.hpp"
 
 namespace pdk::wizard {
@@ -50,6 +51,28 @@ QStringList missingModel(const Document& doc, const std::string& path, const QSt
   return {};
 }
 
+/// The size of a model in mm, with a word when it is implausible for a part or tool (the mesh
+/// is then most likely in another unit than the one chosen).
+QString describeSize(const fs::path& file, double scale) {
+  auto mesh = geometry::loadTriangleMesh(file, scale, "model");
+  if (!mesh) return QString::fromStdString(mesh.error().message);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (const auto& v : mesh->vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const Eigen::Vector3d e = (hi - lo) * 1e3;
+  QString text = qtl(QT_TRANSLATE_NOOP("CellForms", "Size: %1 x %2 x %3 mm"))
+                     .arg(e.x(), 0, 'f', 1)
+                     .arg(e.y(), 0, 'f', 1)
+                     .arg(e.z(), 0, 'f', 1);
+  if (e.maxCoeff() < 3)
+    text += qtl(QT_TRANSLATE_NOOP("CellForms", " — very small: is the CAD drawn in another unit?"));
+  else if (e.maxCoeff() > 3000)
+    text += qtl(QT_TRANSLATE_NOOP("CellForms", " — very large: is the CAD drawn in another unit?"));
+  return text;
+}
+
 }  // namespace
 
 params::Descriptor meshUnitsDescriptor(const std::string& key) {
@@ -88,6 +111,10 @@ SectionPage::SectionPage(SectionSpec spec, Document& doc, ScenePanel& scene, QWi
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setWidget(form_);
   layout->addWidget(scroll, 1);
+  size_ = new QLabel;
+  size_->setObjectName("sizeReadout");
+  size_->setVisible(static_cast<bool>(spec_.sizedModel));
+  layout->addWidget(size_);
   layout->addWidget(error_);
   connect(form_, &gui::SchemaForm::valuesChanged, this, &SectionPage::onEdited);
   refresh();
@@ -95,7 +122,19 @@ SectionPage::SectionPage(SectionSpec spec, Document& doc, ScenePanel& scene, QWi
 
 void SectionPage::refresh() {
   form_->setValues(spec_.read(cell::toJson(doc_.cell())));
+  updateSize();
 }
+
+void SectionPage::updateSize() {
+  if (!spec_.sizedModel) return;
+  const auto [file, scale] = spec_.sizedModel(doc_);
+  const std::string key = file + "@" + std::to_string(scale);
+  if (key == sizedKey_) return;
+  sizedKey_ = key;
+  size_->setText(doc_.hasFile(file) ? describeSize(doc_.dataDir() / file, scale) : QString());
+}
+
+QString SectionPage::sizeText() const { return size_->text(); }
 
 void SectionPage::onEdited() {
   lastError_.clear();
@@ -117,6 +156,7 @@ void SectionPage::onEdited() {
   }
   error_->setText(lastError_);
   error_->setVisible(!lastError_.isEmpty());
+  updateSize();  // the readout follows the file and the unit
 }
 
 QStringList SectionPage::problems() const {
@@ -215,6 +255,9 @@ SectionSpec toolSection() {
   s.check = [](const Document& doc) {
     return missingModel(doc, doc.cell().tool.mesh, qtl(QT_TRANSLATE_NOOP("CellForms", "tool")));
   };
+  s.sizedModel = [](const Document& doc) {
+    return std::pair{doc.cell().tool.mesh, doc.cell().tool.meshScale};
+  };
   return s;
 }
 
@@ -298,6 +341,9 @@ SectionSpec partSection() {
   };
   s.check = [](const Document& doc) {
     return missingModel(doc, doc.cell().part.mesh, qtl(QT_TRANSLATE_NOOP("CellForms", "part")));
+  };
+  s.sizedModel = [](const Document& doc) {
+    return std::pair{doc.cell().part.mesh, doc.cell().part.meshScale};
   };
   return s;
 }

@@ -30,6 +30,8 @@ struct SectionSpec {
   std::function<QString(Document& doc, const nlohmann::json& values, nlohmann::json& cell)> write;
   /// Extra checks before Next (optional).
   std::function<QStringList(const Document& doc)> check;
+  /// The model file and its scale whose size the page shows under the form (optional).
+  std::function<std::pair<std::string, double>(const Document& doc)> sizedModel;
 };
 
 /// Edits one cell section with a SchemaForm; every edit goes through cellFromJson, so the
@@ -44,6 +46,8 @@ class SectionPage : public Page {
   QString help() const override { return spec_.help; }
   void refresh() override;
   QStringList problems() const override;
+  /// "Size: 120 x 80 x 25 mm" of the page's model in the chosen unit, empty without one.
+  QString sizeText() const;
 
   gui::SchemaForm* form() const { return form_; }
 
@@ -53,6 +57,10 @@ class SectionPage : public Page {
   SectionSpec spec_;
   gui::SchemaForm* form_ = nullptr;
   QLabel* error_ = nullptr;
+  void updateSize();
+
+  QLabel* size_ = nullptr;
+  std::string sizedKey_;  ///< file and scale of the size shown, so a keystroke reads no mesh
   QString lastError_;
 };
 

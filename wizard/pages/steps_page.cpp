@@ -28,11 +28,11 @@ params::Schema cycleSchema() {
       integer("max_grasp_attempts")
           .withLabel(QObject::tr("Grasps tried per cycle").toStdString())
           .range(1, 1000)
-          .defaults(5),
+          .defaults(24),
       integer("max_consecutive_failures")
           .withLabel(QObject::tr("Failed cycles before a fault").toStdString())
           .range(1, 1000)
-          .defaults(3),
+          .defaults(4),
       real("speed_override").withLabel(QObject::tr("Speed").toStdString()).withUnit("%").range(1, 100).defaults(100.0),
       integer("planning_budget_ms")
           .withLabel(QObject::tr("Planning time per motion").toStdString())
@@ -45,8 +45,78 @@ params::Schema cycleSchema() {
           .range(0, 2)
           .stepBy(0.01)
           .defaults(0.15),
+      boolean("capture_ahead")
+          .withLabel(QObject::tr("Capture the next frame during the drop").toStdString())
+          .defaults(false)
+          .withDoc(QObject::tr("Capture and localize while the robot is out of the camera's view "
+                               "(from the step marked view_clear): perception hides behind "
+                               "motion.").toStdString()),
       integer("seed").withLabel(QObject::tr("Random seed").toStdString()).atLeast(0).defaults(1).isAdvanced(),
   };
+}
+
+/// The recovery settings as the form shows them (recovery.agitate_bin and
+/// recovery.unrecognised_parts of pipeline.json, flattened).
+params::Schema recoverySchema() {
+  using namespace params;
+  return {
+      boolean("shake_bin")
+          .withLabel(QObject::tr("Shake the bin when nothing can be picked").toStdString())
+          .defaults(true)
+          .withDoc(QObject::tr("A vibrator on a robot controller output shakes the pile when "
+                               "parts are found but none has a grasp left, or parts lie in the "
+                               "bin that the localizer does not find.").toStdString()),
+      text("vibrator_output")
+          .withLabel(QObject::tr("Vibrator output").toStdString())
+          .defaults("bin_vibrator")
+          .withDoc(QObject::tr("The robot controller output wired to the vibrator.").toStdString()),
+      real("pulse_seconds")
+          .withLabel(QObject::tr("Shake duration").toStdString())
+          .withUnit("s")
+          .range(0.1, 60)
+          .defaults(1.5),
+      integer("max_shakes")
+          .withLabel(QObject::tr("Shakes without a pick before the run ends").toStdString())
+          .range(1, 100)
+          .defaults(3),
+      choice("unrecognised", {"shake", "capture_again", "stop"})
+          .withLabel(QObject::tr("When parts lie in the bin but none is found").toStdString())
+          .defaults("shake"),
+      integer("unrecognised_attempts")
+          .withLabel(QObject::tr("Such cycles in a row before the run stops").toStdString())
+          .range(1, 100)
+          .defaults(2),
+      real("min_raised_area")
+          .withLabel(QObject::tr("Raised area that means the bin is not empty").toStdString())
+          .withUnit("cm2")
+          .range(0.1, 10000)
+          .defaults(4.0)
+          .isAdvanced(),
+  };
+}
+
+json recoveryValues(const pipeline::PipelineSpec& spec) {
+  const pipeline::BinAgitation agitation = spec.agitation.value_or(pipeline::BinAgitation{});
+  return {{"shake_bin", spec.agitation.has_value()},
+          {"vibrator_output", agitation.output},
+          {"pulse_seconds", agitation.pulseSeconds},
+          {"max_shakes", agitation.maxAttempts},
+          {"unrecognised", std::string(pipeline::toString(spec.unrecognised.action))},
+          {"unrecognised_attempts", spec.unrecognised.maxAttempts},
+          {"min_raised_area", spec.unrecognised.minAreaCm2}};
+}
+
+/// pipeline.json's "recovery" from the form's values.
+json recoveryJson(const json& values) {
+  json recovery = json::object();
+  if (values.value("shake_bin", false))
+    recovery["agitate_bin"] = {{"output", values.at("vibrator_output")},
+                               {"pulse_seconds", values.at("pulse_seconds")},
+                               {"max_attempts", values.at("max_shakes")}};
+  recovery["unrecognised_parts"] = {{"action", values.at("unrecognised")},
+                                    {"max_attempts", values.at("unrecognised_attempts")},
+                                    {"min_area_cm2", values.at("min_raised_area")}};
+  return recovery;
 }
 
 QComboBox* comboOf(const std::vector<std::string>& items, const std::string& current) {
@@ -89,6 +159,11 @@ StepsPage::StepsPage(Document& doc, ScenePanel& scene, const plugin::Registry& r
   cycle_->setObjectName("cycleForm");
   cycle_->setSchema(cycleSchema(), json::object(), "cycle");
   layout->addWidget(cycle_);
+  layout->addWidget(new QLabel(tr("Recovery:")));
+  recovery_ = new gui::SchemaForm;
+  recovery_->setObjectName("recoveryForm");
+  recovery_->setSchema(recoverySchema(), json::object(), "recovery");
+  layout->addWidget(recovery_);
   connect(name_, &QLineEdit::textEdited, this, [this](const QString& text) {
     apply(tr("Rename the pipeline"), [&](DocumentState& s) { s.pipeline.name = text.toStdString(); },
           mergeKey(1));
@@ -116,6 +191,17 @@ StepsPage::StepsPage(Document& doc, ScenePanel& scene, const plugin::Registry& r
     if (!parsed) return;
     apply(tr("Edit the cycle settings"), [&](DocumentState& s) { s.pipeline.cycle = parsed->cycle; },
           mergeKey(2));
+  });
+  connect(recovery_, &gui::SchemaForm::valuesChanged, this, [this] {
+    if (!recovery_->isValid() || filling_) return;
+    json spec = pipeline::toJson(doc_.pipeline());
+    spec["recovery"] = recoveryJson(recovery_->values());
+    auto parsed = pipeline::pipelineFromJson(spec);
+    if (!parsed) return;
+    apply(tr("Edit the recovery settings"), [&](DocumentState& s) {
+      s.pipeline.agitation = parsed->agitation;
+      s.pipeline.unrecognised = parsed->unrecognised;
+    }, mergeKey(4));
   });
   refresh();
 }
@@ -152,6 +238,7 @@ void StepsPage::refresh() {
     }
   }
   cycle_->setValues(pipeline::toJson(doc_.pipeline())["cycle"]);
+  recovery_->setValues(recoveryValues(doc_.pipeline()));
   filling_ = false;
 }
 
@@ -195,6 +282,7 @@ void StepsPage::useStandardSteps() {
 QStringList StepsPage::problems() const {
   QStringList out;
   for (const auto& issue : cycle_->issues()) out << QString::fromStdString(issue.describe());
+  for (const auto& issue : recovery_->issues()) out << QString::fromStdString(issue.describe());
   for (const auto& issue : pipeline::validatePipeline(doc_.pipeline(), registry_, doc_.cell()))
     out << QString::fromStdString(issue.describe());
   return out;

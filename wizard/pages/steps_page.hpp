@@ -33,6 +33,7 @@ class StepsPage : public Page {
 
   QTableWidget* table() const { return table_; }
   gui::SchemaForm* cycleForm() const { return cycle_; }
+  gui::SchemaForm* recoveryForm() const { return recovery_; }
   /// Replaces the steps with the standard cycle.
   void useStandardSteps();
 
@@ -44,6 +45,7 @@ class StepsPage : public Page {
   QLineEdit* name_ = nullptr;
   QTableWidget* table_ = nullptr;
   gui::SchemaForm* cycle_ = nullptr;
+  gui::SchemaForm* recovery_ = nullptr;
   bool filling_ = false;
 };
 

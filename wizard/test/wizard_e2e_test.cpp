@@ -182,6 +182,20 @@ class WizardEndToEndTest : public QObject {
     QCOMPARE(w.document().cell().robot.tipLink, std::string("flange"));
     QVERIFY(w.next());
 
+    // End-effector: the vacuum rod's CAD in mm, TCP 350 mm out of the flange.
+    auto* tool = qobject_cast<wizard::SectionPage*>(w.page(w.currentIndex()));
+    QVERIFY(tool && tool->objectName() == "page_tool");
+    QVERIFY(!w.next());  // no CAD model yet
+    setField(tool->form(), "name", "vacuum cup on a 350 mm rod");
+    setField(tool->form(), "kind", "vacuum");
+    setField(tool->form(), "mesh", (kModels / "tool/vacuum_tool.stl").string());
+    setField(tool->form(), "units", "mm");
+    setField(tool->form(), "tcp", json{{"position", {0, 0, 0.35}}, {"rpy", {0, 0, 0}}});
+    setField(tool->form(), "contact_radius", 0.015);
+    QCOMPARE(w.document().cell().tool.mesh, std::string("models/tool/vacuum_tool.stl"));
+    QCOMPARE(w.document().cell().tool.meshScale, 0.001);
+    QVERIFY2(w.next(), qPrintable(w.problemsText()));
+
     // Home and drop poses by jogging the joints.
     auto* poses = w.page<wizard::PosesPage>();
     const std::vector<double> home = {0.0, -0.5288, 0.3996, 0.0, 1.7, 0.0};
@@ -197,20 +211,6 @@ class WizardEndToEndTest : public QObject {
     }
     QVERIFY(!poses->findChild<QLabel*>("tcpReadout")->text().isEmpty());
     QVERIFY(w.next());
-
-    // End-effector: the vacuum rod's CAD in mm, TCP 350 mm out of the flange.
-    auto* tool = qobject_cast<wizard::SectionPage*>(w.page(w.currentIndex()));
-    QVERIFY(tool && tool->objectName() == "page_tool");
-    QVERIFY(!w.next());  // no CAD model yet
-    setField(tool->form(), "name", "vacuum cup on a 350 mm rod");
-    setField(tool->form(), "kind", "vacuum");
-    setField(tool->form(), "mesh", (kModels / "tool/vacuum_tool.stl").string());
-    setField(tool->form(), "units", "mm");
-    setField(tool->form(), "tcp", json{{"position", {0, 0, 0.35}}, {"rpy", {0, 0, 0}}});
-    setField(tool->form(), "contact_radius", 0.015);
-    QCOMPARE(w.document().cell().tool.mesh, std::string("models/tool/vacuum_tool.stl"));
-    QCOMPARE(w.document().cell().tool.meshScale, 0.001);
-    QVERIFY2(w.next(), qPrintable(w.problemsText()));
 
     // Camera.
     auto* camera = qobject_cast<wizard::SectionPage*>(w.page(w.currentIndex()));
@@ -289,9 +289,10 @@ class WizardEndToEndTest : public QObject {
     // Action steps and cycle settings; the standard cycle is already there.
     auto* steps = w.page<wizard::StepsPage>();
     QCOMPARE(steps->table()->rowCount(), 8);
-    setField(steps->cycleForm(), "max_grasp_attempts", 24);
-    setField(steps->cycleForm(), "max_consecutive_failures", 4);
+    // A new cell has the demo's attempt limits and its bin shake.
     QCOMPARE(w.document().pipeline().cycle.maxGraspAttempts, 24);
+    QCOMPARE(w.document().pipeline().cycle.maxConsecutiveFailures, 4);
+    QVERIFY(w.document().pipeline().agitation.has_value());
 
     // Save (Next on the last page) into a fresh folder.
     QTemporaryDir dir;

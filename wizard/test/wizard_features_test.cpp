@@ -4,7 +4,9 @@
 
 #include <set>
 
+#include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QMouseEvent>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -21,6 +23,8 @@
 #include "wizard/bundled_models.hpp"
 #include "wizard/pages/grasp_page.hpp"
 #include "wizard/pages/poses_page.hpp"
+#include "wizard/pages/section_page.hpp"
+#include "wizard/pages/steps_page.hpp"
 #include "wizard/pages/tool_page.hpp"
 #include "wizard/scene_panel.hpp"
 #include "wizard/wizard_window.hpp"
@@ -196,6 +200,40 @@ class WizardFeaturesTest : public QObject {
     QVERIFY((handle->pose().translation() - tcpAfter.translation()).norm() < 1e-9);  // back on the TCP
     QVERIFY(!poses->moveTcpTo(far));
     QCOMPARE(w.document().cell().homeJoints, after);
+    // The message goes with an undo, and with another archive opened.
+    QVERIFY(!poses->dragMessage().isEmpty());
+    w.document().undoStack()->undo();
+    QVERIFY2(poses->dragMessage().isEmpty(), qPrintable(poses->dragMessage()));
+    QVERIFY(!poses->moveTcpTo(far));
+    QVERIFY(w.openFile(demo_));
+    QVERIFY2(poses->dragMessage().isEmpty(), qPrintable(poses->dragMessage()));
+  }
+
+  // The tool comes before the poses, so the poses page's TCP is the tool's; typing a name or a
+  // TCP reads no mesh and no URDF again.
+  void editsReloadOnlyWhatTheyChange() {
+    wizard::WizardWindow w(registry_);
+    auto* poses = openDemoAt<wizard::PosesPage>(w);
+    QVERIFY(poses);
+    int tool = -1, at = -1;
+    for (int i = 0; i < w.pageCount(); ++i) {
+      if (qobject_cast<wizard::ToolPage*>(w.page(i))) tool = i;
+      if (w.page(i) == poses) at = i;
+    }
+    QVERIFY(tool >= 0 && tool < at);
+    QVERIFY(w.document().robotModel());
+    const int urdfReads = w.document().robotLoads();
+    const int sceneLoads = w.scene()->sceneLoads();
+    for (const char* name : {"h", "ha", "hat"})
+      w.document().edit("name", [&](wizard::DocumentState& s) { s.cell.part.name = name; }, 9);
+    QCOMPARE(w.scene()->sceneLoads(), sceneLoads);
+    w.document().edit("tcp", [](wizard::DocumentState& s) {
+      s.cell.tool.flangeFromTcp.translation().z() = 0.3;
+    });
+    auto model = w.document().robotModel();
+    QVERIFY(model);
+    QCOMPARE(w.document().robotLoads(), urdfReads);
+    QVERIFY(model->flangeFromTcp().isApprox(w.document().cell().tool.flangeFromTcp));
   }
 
   void clickThroughAMarkerHitsThePart() {
@@ -225,6 +263,72 @@ class WizardFeaturesTest : public QObject {
     const cell::GraspPoint added = w.document().cell().part.graspPoints.back();
     QVERIFY(std::abs(added.position().z() - p.z()) < 1e-3);  // on the top, behind the line
     QVERIFY((added.approach() - first.approach()).norm() < 1e-3);
+  }
+
+  // The steps page sets the bin shake and what happens when parts lie unrecognised; a new cell
+  // starts with the demo's recovery and attempt limits.
+  void recoveryIsSetOnTheStepsPage() {
+    {
+      wizard::Document fresh;
+      QVERIFY(fresh.pipeline().agitation.has_value());
+      QCOMPARE(fresh.pipeline().cycle.maxGraspAttempts, 24);
+      QCOMPARE(fresh.pipeline().cycle.maxConsecutiveFailures, 4);
+      QVERIFY(fresh.pipeline().cycle.captureAhead);
+    }
+    wizard::WizardWindow w(registry_);
+    auto* steps = openDemoAt<wizard::StepsPage>(w);
+    QVERIFY(steps);
+    auto* form = steps->recoveryForm();
+    auto* shake = qobject_cast<QCheckBox*>(form->editorWidget("shake_bin"));
+    QVERIFY(shake && shake->isChecked());  // the demo shakes its bin
+    auto* pulse = qobject_cast<QDoubleSpinBox*>(form->editorWidget("pulse_seconds"));
+    QVERIFY(pulse);
+    pulse->setValue(2.5);
+    QCOMPARE(w.document().pipeline().agitation->pulseSeconds, 2.5);
+    // No vibrator, but still "shake" when parts are unrecognised: Save is refused with the fix.
+    shake->setChecked(false);
+    QVERIFY(!w.document().pipeline().agitation.has_value());
+    QVERIFY(!w.next());
+    QVERIFY2(w.problemsText().contains("recovery.unrecognised_parts.action"),
+             qPrintable(w.problemsText()));
+    auto* unrecognised = qobject_cast<QComboBox*>(form->editorWidget("unrecognised"));
+    QVERIFY(unrecognised);
+    unrecognised->setCurrentText("capture_again");
+    QVERIFY(w.document().pipeline().unrecognised.action ==
+            pipeline::UnrecognisedAction::CaptureAgain);
+    QVERIFY(steps->problems().isEmpty());
+    // Undo brings the shake back, and the form follows.
+    w.document().undoStack()->undo();
+    w.document().undoStack()->undo();
+    QVERIFY(w.document().pipeline().agitation.has_value());
+    QVERIFY(shake->isChecked());
+  }
+
+  // The part page shows the model's size in the chosen unit, and says when that unit makes it
+  // implausible (a mm mesh read as metres is invisible in the view otherwise).
+  void partPageShowsTheModelSize() {
+    wizard::WizardWindow w(registry_);
+    wizard::SectionPage* part = nullptr;
+    for (int i = 0; i < 20 && !part; ++i) {
+      w.setInteractive(false);
+      if (i == 0) {
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openFile(demo_));
+      }
+      if (i < w.pageCount() && w.page(i)->objectName() == "page_part") {
+        part = qobject_cast<wizard::SectionPage*>(w.page(i));
+        QVERIFY(w.goTo(i));
+      }
+    }
+    QVERIFY(part);
+    QVERIFY2(part->sizeText().contains("x 25.0 mm") && !part->sizeText().contains("unit"),
+             qPrintable(part->sizeText()));
+    auto* units = qobject_cast<QComboBox*>(part->form()->editorWidget("units"));
+    QVERIFY(units);
+    units->setCurrentText("m");
+    QCOMPARE(w.document().cell().part.meshScale, 1.0);
+    QVERIFY2(part->sizeText().contains("very large"), qPrintable(part->sizeText()));
   }
 
   // Saving checks the cell the way `pdk validate` does: the archive is written (nothing lost),

@@ -13,6 +13,7 @@
 #include "engine/sim/simulated_cell.hpp"
 #include "plugins/capture_virtual/test/test_cell.hpp"
 #include "plugins/capture_virtual/virtual_capture.hpp"
+#include "plugins/capture_virtual/virtual_capture_settings.hpp"
 
 namespace pdk::capture_virtual {
 namespace {
@@ -66,6 +67,14 @@ std::size_t maskCount(const Image& mask, std::uint16_t value) {
   for (std::size_t y = 0; y < mask.height; ++y)
     for (std::size_t x = 0; x < mask.width; ++x) n += mask.at<std::uint16_t>(x, y) == value;
   return n;
+}
+
+TEST(VirtualCapture, EveryParameterHasALabelForTheWizard) {
+  // The wizard's form shows the label; a raw key ("rest_linear_velocity") is not one.
+  for (const auto& d : capture_virtual::virtualCaptureSchema()) {
+    EXPECT_FALSE(d.label.empty()) << d.key;
+    EXPECT_NE(d.label, d.key);
+  }
 }
 
 TEST(VirtualCapture, CaptureBeforeConnectIsNotConnected) {
