@@ -22,7 +22,8 @@ pdk_add_plugin(pdk_localization_ppf SOURCES plugin.cpp
 
 if(PDK_BUILD_TESTS AND TARGET pdk_capture_virtual_core)
   include(GoogleTest)
-  add_executable(test_localization_ppf test/ppf_localization_test.cpp test/floor_cut_test.cpp)
+  add_executable(test_localization_ppf test/ppf_localization_test.cpp test/floor_cut_test.cpp
+                 test/viewpoint_test.cpp)
   # The test renders its scenes with VirtualCapture's library (a test-only dependency).
   target_link_libraries(test_localization_ppf PRIVATE pdk_localization_ppf_core
                         pdk_capture_virtual_core GTest::gtest_main)
