@@ -2,9 +2,9 @@
 #   demo.pdk               the demo cell with perception: PPFLocalization and PassiveGripperGrasping
 #   demo_ground_truth.pdk  the same cell told where the parts are (VirtualLocalization and
 #                          VirtualGrasping): for planning and cycle-time studies
-#   ur10_bushing.pdk       the second example cell: a UR10-class arm from a ROS-style description
-#                          package (package:// meshes, visual and collision folders), flanged
-#                          bushings, the same perception pipeline at the defaults
+#   ur10_ring.pdk          the second example cell: a UR10-class arm from a ROS-style description
+#                          package (package:// meshes, visual and collision folders), counterbored
+#                          rings, the same perception pipeline at the defaults
 file(GLOB_RECURSE demo_cell_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cells/demo/*)
 set(PDK_DEMO_ARCHIVE ${CMAKE_BINARY_DIR}/resources/cells/demo.pdk CACHE INTERNAL "The demo cell archive")
 set(PDK_DEMO_GROUND_TRUTH_ARCHIVE ${CMAKE_BINARY_DIR}/resources/cells/demo_ground_truth.pdk
@@ -37,18 +37,18 @@ add_custom_command(
   VERBATIM)
 add_custom_target(pdk_demo_archive ALL DEPENDS ${PDK_DEMO_ARCHIVE} ${PDK_DEMO_GROUND_TRUTH_ARCHIVE})
 
-file(GLOB_RECURSE ur10_bushing_cell_files CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/cells/ur10_bushing/*)
-set(PDK_UR10_BUSHING_ARCHIVE ${CMAKE_BINARY_DIR}/resources/cells/ur10_bushing.pdk
-    CACHE INTERNAL "The second example cell archive (UR10-class arm, flanged bushings)")
+file(GLOB_RECURSE ur10_ring_cell_files CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/cells/ur10_ring/*)
+set(PDK_UR10_RING_ARCHIVE ${CMAKE_BINARY_DIR}/resources/cells/ur10_ring.pdk
+    CACHE INTERNAL "The second example cell archive (UR10-class arm, counterbored rings)")
 add_custom_command(
-  OUTPUT ${PDK_UR10_BUSHING_ARCHIVE}
+  OUTPUT ${PDK_UR10_RING_ARCHIVE}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/resources/cells
   COMMAND pdk --quiet --plugin-dir ${PDK_BUILD_PLUGIN_DIR} pack
-          ${CMAKE_CURRENT_SOURCE_DIR}/cells/ur10_bushing -o ${PDK_UR10_BUSHING_ARCHIVE}
-  DEPENDS pdk ${demo_plugins} ${ur10_bushing_cell_files}
-  COMMENT "Packing the UR10 bushing cell into resources/cells/ur10_bushing.pdk"
+          ${CMAKE_CURRENT_SOURCE_DIR}/cells/ur10_ring -o ${PDK_UR10_RING_ARCHIVE}
+  DEPENDS pdk ${demo_plugins} ${ur10_ring_cell_files}
+  COMMENT "Packing the UR10 ring cell into resources/cells/ur10_ring.pdk"
   VERBATIM)
-add_custom_target(pdk_ur10_bushing_archive ALL DEPENDS ${PDK_UR10_BUSHING_ARCHIVE})
-install(FILES ${PDK_DEMO_ARCHIVE} ${PDK_DEMO_GROUND_TRUTH_ARCHIVE} ${PDK_UR10_BUSHING_ARCHIVE}
+add_custom_target(pdk_ur10_ring_archive ALL DEPENDS ${PDK_UR10_RING_ARCHIVE})
+install(FILES ${PDK_DEMO_ARCHIVE} ${PDK_DEMO_GROUND_TRUTH_ARCHIVE} ${PDK_UR10_RING_ARCHIVE}
         DESTINATION ${CMAKE_INSTALL_DATADIR}/pickingdk/cells COMPONENT data)

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
-"""Writes the meshes of the UR10-class arm of the ur10_bushing example cell as closed STL solids.
+"""Writes the meshes of the UR10-class arm of the ur10_ring example cell as closed STL solids.
 
 Each link is built from cylinders in its own frame as
-resources/cells/ur10_bushing/models/ur10_description/urdf/ur10.urdf defines it (metres), in the
+resources/cells/ur10_ring/models/ur10_description/urdf/ur10.urdf defines it (metres), in the
 layout of a ROS description package: meshes/visual/<link>.stl (48 segments per circle) and
 meshes/collision/<link>.stl (the same solids with 16 segments), equal file names in both folders.
 The solids are modelled on Universal Robots' published UR10 dimensions; they are not the vendor's
@@ -10,7 +10,7 @@ meshes. It also writes the cell's tool, the demo's vacuum cup on a 350 mm rod
 (models/tool/vacuum_tool.stl, millimetres). The cylinder, tool and STL helpers come from
 scripts/make_demo_robot_meshes.py.
 
-Usage: scripts/make_ur10_meshes.py [cell folder]   (default resources/cells/ur10_bushing)
+Usage: scripts/make_ur10_meshes.py [cell folder]   (default resources/cells/ur10_ring)
 Standard library only.
 """
 
@@ -67,7 +67,7 @@ def links(segments):
 def main():
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     cell = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
-        root, "resources", "cells", "ur10_bushing")
+        root, "resources", "cells", "ur10_ring")
     package = os.path.join(cell, "models", "ur10_description")
     for kind, segments in (("visual", 48), ("collision", 16)):
         for name, tris in links(segments).items():

@@ -1,7 +1,7 @@
 # End-to-end: the bundled demo archives validate and their virtual cell runs through the CLI:
 # demo.pdk with perception (PPFLocalization, PassiveGripperGrasping, capture ahead) and
-# demo_ground_truth.pdk told where the parts are; and the second example cell, ur10_bushing.pdk
-# (a UR10-class arm from a ROS-style description package, 12 flanged bushings, the same
+# demo_ground_truth.pdk told where the parts are; and the second example cell, ur10_ring.pdk
+# (a UR10-class arm from a ROS-style description package, 12 counterbored rings, the same
 # perception pipeline at the defaults), one seed to an empty bin.
 foreach(archive demo demo_ground_truth)
   if(archive STREQUAL "demo")
@@ -20,12 +20,12 @@ foreach(archive demo demo_ground_truth)
   set_tests_properties(${archive}_run_clears_the_bin PROPERTIES TIMEOUT 600)
 endforeach()
 
-add_test(NAME ur10_bushing_archive_validates
-  COMMAND pdk --plugin-dir ${PDK_BUILD_PLUGIN_DIR} validate ${PDK_UR10_BUSHING_ARCHIVE})
-set_tests_properties(ur10_bushing_archive_validates PROPERTIES PASS_REGULAR_EXPRESSION "^ok: ")
-add_test(NAME ur10_bushing_run_clears_the_bin
+add_test(NAME ur10_ring_archive_validates
+  COMMAND pdk --plugin-dir ${PDK_BUILD_PLUGIN_DIR} validate ${PDK_UR10_RING_ARCHIVE})
+set_tests_properties(ur10_ring_archive_validates PROPERTIES PASS_REGULAR_EXPRESSION "^ok: ")
+add_test(NAME ur10_ring_run_clears_the_bin
   COMMAND ${CMAKE_COMMAND}
-    -DPDK=$<TARGET_FILE:pdk> -DPLUGINS=${PDK_BUILD_PLUGIN_DIR} -DARCHIVE=${PDK_UR10_BUSHING_ARCHIVE}
-    -DPICKS=12 -DSEED=1 -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/ur10_bushing_report.json
+    -DPDK=$<TARGET_FILE:pdk> -DPLUGINS=${PDK_BUILD_PLUGIN_DIR} -DARCHIVE=${PDK_UR10_RING_ARCHIVE}
+    -DPICKS=12 -DSEED=1 -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/ur10_ring_report.json
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_demo_run.cmake)
-set_tests_properties(ur10_bushing_run_clears_the_bin PROPERTIES TIMEOUT 600)
+set_tests_properties(ur10_ring_run_clears_the_bin PROPERTIES TIMEOUT 600)

@@ -1,16 +1,15 @@
 #!/usr/bin/python3
-"""Writes the part of the ur10_bushing example cell: a flanged bushing, binary STL in metres.
+"""Writes the part of the ur10_ring example cell: a counterbored spacer ring, binary STL in metres.
 
-A body of revolution about z: a flange 124 mm across and 10 mm thick, a conical hub tapering from
-44 mm across at the flange to 18 mm across 22 mm above it, a 10 mm bore through both. The model
-origin is the centre of the flange's bottom face, +z points up the hub. Both flange faces are rings
-at least 40 mm wide beside the hub, room for a 30 mm vacuum cup whichever side lies up; lying
-flange down the flange top is 10 mm above the floor, clear of the grasp search's floor padding.
-The hub's narrow end does not hold the part upside down: a bushing that lands on it tips onto the
-flange's rim, its flange face tilted about 22 deg.
+A body of revolution about z: a ring 124 mm across and 12 mm thick with a 20 mm bore; on its top
+face a counterbore 40 mm across and 4 mm deep and a 5 mm x 45 deg chamfer on the outer edge. The
+model origin is the centre of the bottom face, +z points out of the top face. The ring lies flat on
+either face; both offer a flat ring at least 37 mm wide, room for a 30 mm vacuum cup, 12 mm above
+the floor. The counterbore and the chamfer tell the faces apart from above: a pose turned over
+would put a recess or a bevel where the sensor sees flat face, or face where it sees none.
 
-    usage: scripts/make_flanged_bushing_part.py [output.stl]
-           (default: resources/cells/ur10_bushing/models/part/flanged_bushing.stl)
+    usage: scripts/make_counterbored_ring_part.py [output.stl]
+           (default: resources/cells/ur10_ring/models/part/counterbored_ring.stl)
 
 Standard library only; the STL writer comes from scripts/make_demo_robot_meshes.py. The script
 checks that the mesh is closed (every edge shared by exactly two triangles in opposite directions)
@@ -25,20 +24,20 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from make_demo_robot_meshes import write_stl  # noqa: E402
 
-FLANGE_RADIUS = 0.062
-FLANGE_THICKNESS = 0.010
-HUB_BASE_RADIUS = 0.022  # where the hub meets the flange
-HUB_END_RADIUS = 0.009
-HUB_HEIGHT = 0.022       # above the flange
-BORE_RADIUS = 0.005
+OUTER_RADIUS = 0.062
+THICKNESS = 0.012
+BORE_RADIUS = 0.010
+COUNTERBORE_RADIUS = 0.020
+COUNTERBORE_DEPTH = 0.004
+CHAMFER = 0.005          # 45 deg, on the top face's outer edge
 SEGMENTS = 96
 
 
 def profile():
     """Half cross-section in the (r, z) plane, counter-clockwise; r > 0 everywhere."""
-    top = FLANGE_THICKNESS + HUB_HEIGHT
-    return [(BORE_RADIUS, 0.0), (FLANGE_RADIUS, 0.0), (FLANGE_RADIUS, FLANGE_THICKNESS),
-            (HUB_BASE_RADIUS, FLANGE_THICKNESS), (HUB_END_RADIUS, top), (BORE_RADIUS, top)]
+    r, t, c = OUTER_RADIUS, THICKNESS, CHAMFER
+    return [(BORE_RADIUS, 0.0), (r, 0.0), (r, t - c), (r - c, t), (COUNTERBORE_RADIUS, t),
+            (COUNTERBORE_RADIUS, t - COUNTERBORE_DEPTH), (BORE_RADIUS, t - COUNTERBORE_DEPTH)]
 
 
 def build_mesh():
@@ -88,11 +87,11 @@ def check_closed_outward(vertices, triangles):
 def main():
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
-        root, "resources", "cells", "ur10_bushing", "models", "part", "flanged_bushing.stl")
+        root, "resources", "cells", "ur10_ring", "models", "part", "counterbored_ring.stl")
     vertices, triangles = build_mesh()
     volume = check_closed_outward(vertices, triangles)
     write_stl(os.path.abspath(out), [tuple(vertices[i] for i in t) for t in triangles],
-              "flanged bushing 124 x 32 mm, m")
+              "counterbored ring 124 x 12 mm, m")
     print(f"{out}: {len(triangles)} triangles, closed, volume {volume * 1e9:.0f} mm^3")
 
 

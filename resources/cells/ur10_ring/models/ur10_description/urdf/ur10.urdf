@@ -1,5 +1,5 @@
 <?xml version="1.0" ?>
-<!-- PickingDK ur10_bushing example cell: a UR10-class arm laid out as the ROS ur_description
+<!-- PickingDK ur10_ring example cell: a UR10-class arm laid out as the ROS ur_description
      package's xacro output is (package://ur10_description/meshes/visual|collision/*.stl, the
      same file names in both folders, <transmission> and <gazebo> blocks, a world link).
      MODELLED ON PUBLISHED DIMENSIONS, NOT THE VENDOR'S FILE: the joint frames follow Universal
