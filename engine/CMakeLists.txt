@@ -39,6 +39,7 @@ add_library(pdk_engine SHARED
   checks/file_check.cpp
   checks/part_check.cpp
   checks/reach_check.cpp
+  checks/bin_reach.cpp
   archive/sha256.cpp
   archive/manifest.cpp
   archive/entry_rules.cpp

@@ -967,6 +967,33 @@
     </message>
 </context>
 <context>
+    <name>pdk::wizard::ReachPanel</name>
+    <message>
+        <source>Check reach</source>
+        <translation>Reichweite prüfen</translation>
+    </message>
+    <message>
+        <source>Tries a top-down pick at 100 points over the bin floor (inverse kinematics and collisions) and draws them: green reachable, red not.</source>
+        <translation>Versucht an 100 Punkten über dem Behälterboden einen Griff von oben (inverse Kinematik und Kollisionen) und zeichnet sie: grün erreichbar, rot nicht.</translation>
+    </message>
+    <message>
+        <source>Choose the robot first (next page), then come back to check the reach.</source>
+        <translation>Wählen Sie zuerst den Roboter (nächste Seite) und prüfen Sie dann hier die Reichweite.</translation>
+    </message>
+    <message>
+        <source>The reach cannot be checked: %1</source>
+        <translation>Die Reichweite kann nicht geprüft werden: %1</translation>
+    </message>
+    <message>
+        <source>All %1 pick positions over the bin floor are reachable from above.</source>
+        <translation>Alle %1 Griffpositionen über dem Behälterboden sind von oben erreichbar.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 pick positions reachable from above; the red ones are not (first: %3). Move the bin or the robot.</source>
+        <translation>%1 von %2 Griffpositionen von oben erreichbar; die roten nicht (erste: %3). Verschieben Sie den Behälter oder den Roboter.</translation>
+    </message>
+</context>
+<context>
     <name>pdk::wizard::RobotPage</name>
     <message>
         <source>(no robot)</source>

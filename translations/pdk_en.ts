@@ -966,6 +966,33 @@
     </message>
 </context>
 <context>
+    <name>pdk::wizard::ReachPanel</name>
+    <message>
+        <source>Check reach</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tries a top-down pick at 100 points over the bin floor (inverse kinematics and collisions) and draws them: green reachable, red not.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the robot first (next page), then come back to check the reach.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The reach cannot be checked: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All %1 pick positions over the bin floor are reachable from above.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2 pick positions reachable from above; the red ones are not (first: %3). Move the bin or the robot.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>pdk::wizard::RobotPage</name>
     <message>
         <source>(no robot)</source>

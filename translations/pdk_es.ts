@@ -967,6 +967,33 @@
     </message>
 </context>
 <context>
+    <name>pdk::wizard::ReachPanel</name>
+    <message>
+        <source>Check reach</source>
+        <translation>Comprobar alcance</translation>
+    </message>
+    <message>
+        <source>Tries a top-down pick at 100 points over the bin floor (inverse kinematics and collisions) and draws them: green reachable, red not.</source>
+        <translation>Prueba un agarre desde arriba en 100 puntos sobre el fondo del contenedor (cinemática inversa y colisiones) y los dibuja: verde alcanzable, rojo no.</translation>
+    </message>
+    <message>
+        <source>Choose the robot first (next page), then come back to check the reach.</source>
+        <translation>Elija primero el robot (página siguiente) y vuelva para comprobar el alcance.</translation>
+    </message>
+    <message>
+        <source>The reach cannot be checked: %1</source>
+        <translation>No se puede comprobar el alcance: %1</translation>
+    </message>
+    <message>
+        <source>All %1 pick positions over the bin floor are reachable from above.</source>
+        <translation>Las %1 posiciones de agarre sobre el fondo del contenedor son alcanzables desde arriba.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 pick positions reachable from above; the red ones are not (first: %3). Move the bin or the robot.</source>
+        <translation>%1 de %2 posiciones de agarre alcanzables desde arriba; las rojas no (primera: %3). Mueva el contenedor o el robot.</translation>
+    </message>
+</context>
+<context>
     <name>pdk::wizard::RobotPage</name>
     <message>
         <source>(no robot)</source>

@@ -17,6 +17,7 @@ add_library(pdk_wizard_lib STATIC
   pages/services_page.cpp
   pages/steps_page.cpp
   pages/tool_page.cpp
+  pages/reach_panel.cpp
 )
 set_target_properties(pdk_wizard_lib PROPERTIES AUTOMOC ON)
 target_link_libraries(pdk_wizard_lib PUBLIC pdk_gui_widgets pdk_gui_view pdk_engine pdk_io Qt6::Widgets Qt6::Xml)

@@ -74,7 +74,7 @@ void ScenePanel::onDocumentChanged() {
 void ScenePanel::applyMode() {
   const auto& c = doc_.cell();
   for (auto layer : {Layer::Environment, Layer::Bin, Layer::Robot, Layer::Tool, Layer::Camera,
-                     Layer::Frames})
+                     Layer::Frames, Layer::Reach})
     scene_->setLayerVisible(layer, !partMode_);
   scene_->setLayerVisible(Layer::GraspPoints, partMode_);
   if (partMode_) {
@@ -91,6 +91,11 @@ void ScenePanel::applyMode() {
     if (q.size() != model->dof()) q.assign(model->dof(), 0.0);
     scene_->setJointPositions(q);
   }
+}
+
+void ScenePanel::showReach(const std::vector<gui::ReachMarker>& markers) {
+  scene_->setReachMarkers(markers);
+  applyMode();
 }
 
 void ScenePanel::showCell() {

@@ -16,6 +16,7 @@ namespace pdk::gui {
 class SceneView;
 class CellScene;
 class TcpHandle;
+struct ReachMarker;
 }
 
 namespace pdk::wizard {
@@ -38,6 +39,8 @@ class ScenePanel : public QWidget {
   void showJoints(const std::vector<double>& q);
   /// The part alone at the origin with markers for its grasp points (`selected` highlighted).
   void showPart(int selected = -1);
+  /// Draws a reach map over the bin (green reachable, red not) until the cell changes.
+  void showReach(const std::vector<gui::ReachMarker>& markers);
   /// True while showPart() is in effect.
   bool showingPart() const { return partMode_; }
 

@@ -15,6 +15,8 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QSplitter>
@@ -67,8 +69,16 @@ WizardWindow::WizardWindow(const plugin::Registry& registry, QWidget* parent)
   problems_->setObjectName("problems");
   problems_->setWordWrap(true);
   problems_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  problems_->setStyleSheet("color: #c0392b; background: #fdecea; padding: 6px;");
-  problems_->hide();
+  problems_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  // The problems have a place of their own, always there: the page above does not move or
+  // shrink when a message comes or goes; a long list scrolls.
+  problemsArea_ = new QScrollArea;
+  problemsArea_->setObjectName("problemsArea");
+  problemsArea_->setWidgetResizable(true);
+  problemsArea_->setFrameShape(QFrame::NoFrame);
+  problemsArea_->setWidget(problems_);
+  problemsArea_->setFixedHeight(problems_->fontMetrics().lineSpacing() * 5 + 12);
+  problemsArea_->setStyleSheet("QScrollArea, QLabel { background: transparent; }");
   auto* buttons = new QHBoxLayout;
   back_ = new QPushButton(tr("< Back"));
   back_->setObjectName("back");
@@ -81,7 +91,7 @@ WizardWindow::WizardWindow(const plugin::Registry& registry, QWidget* parent)
   column->addWidget(pageTitle_);
   column->addWidget(pageHelp_);
   column->addWidget(stack_, 1);
-  column->addWidget(problems_);
+  column->addWidget(problemsArea_);
   column->addLayout(buttons);
   scene_ = new ScenePanel(doc_);
   splitter->addWidget(pageColumn);
@@ -110,7 +120,7 @@ WizardWindow::WizardWindow(const plugin::Registry& registry, QWidget* parent)
   });
   connect(&doc_, &Document::titleChanged, this, &WizardWindow::updateTitle);
   connect(&doc_, &Document::changed, this, [this] {
-    if (!problems_->isHidden()) showProblems(page(currentIndex())->problems());
+    if (!problems_->text().isEmpty()) showProblems(page(currentIndex())->problems());
   });
   showPage(0);
   updateTitle();
@@ -223,14 +233,15 @@ bool WizardWindow::next() {
 void WizardWindow::showProblems(const QStringList& problems) {
   if (problems.isEmpty()) {
     problems_->clear();
-    problems_->hide();
+    problems_->setStyleSheet("background: transparent;");
     return;
   }
   problems_->setText(tr("Please fix this before going on:") + "\n• " + problems.join("\n• "));
-  problems_->show();
+  problems_->setStyleSheet("color: #c0392b; background: #fdecea; padding: 6px;");
+  problemsArea_->verticalScrollBar()->setValue(0);
 }
 
-QString WizardWindow::problemsText() const { return problems_->isHidden() ? QString() : problems_->text(); }
+QString WizardWindow::problemsText() const { return problems_->text(); }
 
 void WizardWindow::updateTitle() {
   const QString name = doc_.filePath().empty()

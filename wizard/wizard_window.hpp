@@ -10,6 +10,7 @@
 #include "wizard/document.hpp"
 
 class QLabel;
+class QScrollArea;
 class QMenu;
 class QPushButton;
 class QStackedWidget;
@@ -104,6 +105,7 @@ class WizardWindow : public QMainWindow {
   QLabel* pageTitle_ = nullptr;
   QLabel* pageHelp_ = nullptr;
   QLabel* problems_ = nullptr;
+  QScrollArea* problemsArea_ = nullptr;
   QPushButton* back_ = nullptr;
   QPushButton* next_ = nullptr;
   QMenu* recent_ = nullptr;

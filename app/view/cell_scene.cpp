@@ -31,6 +31,8 @@ const vtk::Rgb kGraspColor{1.0, 0.2, 0.8};
 const vtk::Rgb kPathColor{0.2, 0.9, 1.0};
 const vtk::Rgb kCollisionColor{0.95, 0.25, 0.25};
 const vtk::Rgb kCameraColor{0.95, 0.95, 0.4};
+const vtk::Rgb kReachableColor{0.2, 0.85, 0.3};
+const vtk::Rgb kUnreachableColor{0.95, 0.15, 0.15};
 
 /// A box of the bin in the bin frame.
 struct BinBox {
@@ -83,6 +85,7 @@ struct CellScene::Impl {
   std::vector<vtkSmartPointer<vtkActor>> partActors;  ///< reused by setParts
   std::size_t partsShown = 0;                         ///< actors of partActors in use
   std::vector<Eigen::Vector3d> path;
+  std::pair<std::size_t, std::size_t> reachShown{0, 0};  ///< markers, reachable ones
 
   bool isVisible(Layer layer) const {
     auto it = visible.find(layer);
@@ -101,6 +104,7 @@ struct CellScene::Impl {
     if (layer == Layer::Robot) links.clear();
     if (layer == Layer::Tool) toolActor = nullptr;
     if (layer == Layer::Cloud) cloudAdded = false;
+    if (layer == Layer::Reach) reachShown = {0, 0};
   }
   /// A coordinate frame; never pickable, so a click goes through it to the mesh behind.
   void addFrame(Layer layer, const Pose& pose, double size, float width = 2.0f) {
@@ -287,7 +291,7 @@ Status CellScene::setCell(const cell::Cell& cell, const std::filesystem::path& d
   auto& d = *impl_;
   for (Layer layer : {Layer::Environment, Layer::Bin, Layer::Robot, Layer::Tool, Layer::Camera,
                       Layer::Frames, Layer::GraspPoints, Layer::Parts, Layer::Poses, Layer::Grasp,
-                      Layer::Path, Layer::Collision})
+                      Layer::Path, Layer::Collision, Layer::Reach})
     d.clear(layer);
   d.cell = cell;
   d.dataDir = dataDir;
@@ -423,6 +427,27 @@ void CellScene::addTrajectoryPath(const JointTrajectory& trajectory) {
 }
 
 void CellScene::clearPath() { setPath({}); }
+
+void CellScene::setReachMarkers(const std::vector<ReachMarker>& markers, double radius) {
+  auto& d = *impl_;
+  d.clear(Layer::Reach);
+  d.reachShown = {markers.size(), 0};
+  const auto ball = vtk::sphere(radius);
+  for (const auto& m : markers) {
+    auto actor = vtk::surfaceActor(ball, m.reachable ? kReachableColor : kUnreachableColor);
+    actor->PickableOff();
+    Pose pose = Pose::Identity();
+    pose.translation() = m.position;
+    vtk::setPose(actor, pose);
+    d.add(Layer::Reach, actor);
+    if (m.reachable) ++d.reachShown.second;
+  }
+  d.render();
+}
+
+std::pair<std::size_t, std::size_t> CellScene::reachMarkerCounts() const {
+  return impl_->reachShown;
+}
 
 void CellScene::setParts(const std::vector<PartMarker>& parts) {
   auto& d = *impl_;

@@ -46,7 +46,14 @@ enum class Layer {
   Poses,  ///< localized poses: frames, score labels, ghost parts
   Grasp,
   Path,
-  Collision  ///< the planner's obstacles: bin walls and floor, cell floor
+  Collision,  ///< the planner's obstacles: bin walls and floor, cell floor
+  Reach       ///< a reach map over the bin: reachable and unreachable pick positions
+};
+
+/// A point of a reach map (engine/checks/bin_reach.hpp), drawn green or red.
+struct ReachMarker {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  bool reachable = false;
 };
 
 /// A simulated or known part to draw at a world pose.
@@ -102,6 +109,10 @@ class CellScene {
   /// Adds the TCP path of a trajectory (forward kinematics of its points) to the preview.
   void addTrajectoryPath(const JointTrajectory& trajectory);
   void clearPath();
+  /// Small spheres at the reach map's points (Layer::Reach), replacing the ones shown.
+  void setReachMarkers(const std::vector<ReachMarker>& markers, double radius = 0.01);
+  /// How many reach markers are shown, and how many of them reachable (for the tests).
+  std::pair<std::size_t, std::size_t> reachMarkerCounts() const;
   /// The parts of the twin (simulated pile, carried part).
   void setParts(const std::vector<PartMarker>& parts);
 

@@ -1,10 +1,11 @@
 // Reach: the robot stands where it can do the cycle. Home and drop are joint positions the robot
 // must be able to take (limits, no collision); the bin's floor must be reachable with the tool
-// pointing down over a grid of pick positions.
+// pointing down over a grid of pick positions (bin_reach.hpp).
 
 #include <cmath>
 #include <numbers>
 
+#include "engine/checks/bin_reach.hpp"
 #include "engine/checks/check_steps.hpp"
 #include "engine/collision/collision_world.hpp"
 #include "engine/core/text.hpp"
@@ -50,55 +51,20 @@ double partThickness(const geometry::TriangleSoup& mesh) {
   return (hi - lo).minCoeff();
 }
 
-/// Whether a top-down pick at `position` (world) has an IK solution free of collisions, trying
-/// turns of the tool about the vertical; `why` gets the reason when not.
-bool reachableFromAbove(const robot::RobotModel& robot, const collision::CollisionWorld& world,
-                        const Eigen::Vector3d& position, const std::vector<double>& seed,
-                        std::string& why) {
-  why = "no joint solution";
-  robot::IkOptions ik;
-  ik.randomRestarts = 8;
-  for (int turn = 0; turn < 8; ++turn) {
-    Pose tcp = Pose::Identity();
-    tcp.linear() = (Eigen::AngleAxisd(turn * 45 * kDeg, Eigen::Vector3d::UnitZ()) *
-                    Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()))
-                       .toRotationMatrix();
-    tcp.translation() = position;
-    auto q = robot.inverseKinematics(tcp, seed, ik);
-    if (!q) continue;
-    auto hit = world.firstCollision(*q, std::nullopt);
-    if (!hit) return true;
-    why = "the robot collides (" + hit->describe() + ")";
-  }
-  return false;
-}
-
 void checkBinReach(const cell::Cell& cell, const robot::RobotModel& robot,
                    const collision::CollisionWorld& world, const geometry::TriangleSoup& mesh,
                    const CellCheckOptions& options, std::vector<params::Issue>& out) {
-  const auto& bin = cell.bin;
   const int n = std::max(options.binGrid, 1);
-  const double height = partThickness(mesh);
-  std::vector<double> seed = cell.homeJoints.size() == robot.dof()
-                                 ? cell.homeJoints
-                                 : std::vector<double>(robot.dof(), 0.0);
+  const auto samples = sampleBinReach(cell, robot, world, n, partThickness(mesh));
   int failed = 0;
   std::string examples;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      // Spread over the floor but kept off the walls by 10 % of the inner size.
-      const double u = n == 1 ? 0.5 : 0.1 + 0.8 * i / (n - 1);
-      const double v = n == 1 ? 0.5 : 0.1 + 0.8 * j / (n - 1);
-      const Eigen::Vector3d local((u - 0.5) * bin.innerSize.x(), (v - 0.5) * bin.innerSize.y(),
-                                  height);
-      const Eigen::Vector3d world_position = bin.pose * local;
-      std::string why;
-      if (reachableFromAbove(robot, world, world_position, seed, why)) continue;
-      if (failed++ < 3)
-        examples += formatText("%s(%.0f, %.0f, %.0f) mm: %s", examples.empty() ? "" : "; ",
-                               world_position.x() * 1e3, world_position.y() * 1e3,
-                               world_position.z() * 1e3, why.c_str());
-    }
+  for (const auto& s : samples) {
+    if (s.reachable) continue;
+    if (failed++ < 3)
+      examples += formatText("%s(%.0f, %.0f, %.0f) mm: %s", examples.empty() ? "" : "; ",
+                             s.position.x() * 1e3, s.position.y() * 1e3, s.position.z() * 1e3,
+                             s.why.c_str());
+  }
   if (failed > 0)
     out.push_back({"cell.bin.pose",
                    formatText("%d of %d pick positions sampled over the bin floor cannot be "

@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -104,6 +105,9 @@ void GraspPage::refresh() {
   filling_ = true;
   const auto& points = doc_.cell().part.graspPoints;
   const int selected = table_->currentRow();
+  // Refilling after an edit must not move the table under the user's eyes.
+  const int scrolledTo = table_->verticalScrollBar()->value();
+  const int scrolledAcross = table_->horizontalScrollBar()->value();
   table_->setRowCount(static_cast<int>(points.size()));
   for (int r = 0; r < static_cast<int>(points.size()); ++r) {
     const auto& g = points[r];
@@ -120,6 +124,8 @@ void GraspPage::refresh() {
     }
   }
   if (selected >= 0 && selected < table_->rowCount()) table_->selectRow(selected);
+  table_->verticalScrollBar()->setValue(scrolledTo);
+  table_->horizontalScrollBar()->setValue(scrolledAcross);
   order_->setValue(doc_.cell().part.symmetry.discreteOrder);
   continuous_->setChecked(doc_.cell().part.symmetry.continuous);
   filling_ = false;

@@ -11,6 +11,7 @@
 #include "app/widgets/schema_form.hpp"
 #include "engine/cell/cell_json.hpp"
 #include "engine/geometry/mesh_loader.hpp"
+#include "wizard/pages/reach_panel.hpp"
 #include "wizard/scene_panel.hpp"
 
 namespace pdk::wizard {
@@ -111,6 +112,7 @@ SectionPage::SectionPage(SectionSpec spec, Document& doc, ScenePanel& scene, QWi
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setWidget(form_);
   layout->addWidget(scroll, 1);
+  if (spec_.extra) layout->addWidget(spec_.extra(doc_, scene_));
   size_ = new QLabel;
   size_->setObjectName("sizeReadout");
   size_->setVisible(static_cast<bool>(spec_.sizedModel));
@@ -194,6 +196,7 @@ SectionSpec binSection() {
           .range(0.001, 0.5)
           .stepBy(0.001),
   };
+  s.extra = [](Document& doc, ScenePanel& scene) { return new ReachPanel(doc, scene); };
   s.read = [](const json& c) { return c["bin"]; };
   s.write = [](Document&, const json& v, json& c) {
     c["bin"] = v;

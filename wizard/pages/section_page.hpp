@@ -30,6 +30,8 @@ struct SectionSpec {
   std::function<QString(Document& doc, const nlohmann::json& values, nlohmann::json& cell)> write;
   /// Extra checks before Next (optional).
   std::function<QStringList(const Document& doc)> check;
+  /// A widget of the page's own under the form (optional; the bin's reach check).
+  std::function<QWidget*(Document& doc, ScenePanel& scene)> extra;
   /// The model file and its scale whose size the page shows under the form (optional).
   std::function<std::pair<std::string, double>(const Document& doc)> sizedModel;
 };

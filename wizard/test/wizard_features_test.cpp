@@ -8,6 +8,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QMouseEvent>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -23,6 +24,7 @@
 #include "wizard/bundled_models.hpp"
 #include "wizard/pages/grasp_page.hpp"
 #include "wizard/pages/poses_page.hpp"
+#include "wizard/pages/reach_panel.hpp"
 #include "wizard/pages/section_page.hpp"
 #include "wizard/pages/steps_page.hpp"
 #include "wizard/pages/tool_page.hpp"
@@ -288,7 +290,11 @@ class WizardFeaturesTest : public QObject {
     // No vibrator, but still "shake" when parts are unrecognised: Save is refused with the fix.
     shake->setChecked(false);
     QVERIFY(!w.document().pipeline().agitation.has_value());
+    QTest::qWait(20);
+    const QRect pageBefore = steps->geometry();
     QVERIFY(!w.next());
+    QTest::qWait(20);
+    QCOMPARE(steps->geometry(), pageBefore);  // the message has its own place: nothing moves
     QVERIFY2(w.problemsText().contains("recovery.unrecognised_parts.action"),
              qPrintable(w.problemsText()));
     auto* unrecognised = qobject_cast<QComboBox*>(form->editorWidget("unrecognised"));
@@ -329,6 +335,60 @@ class WizardFeaturesTest : public QObject {
     units->setCurrentText("m");
     QCOMPARE(w.document().cell().part.meshScale, 1.0);
     QVERIFY2(part->sizeText().contains("very large"), qPrintable(part->sizeText()));
+  }
+
+  // Editing a row of a long grasp table leaves the table where the user scrolled it.
+  void graspTableKeepsItsScrollOnEdit() {
+    wizard::WizardWindow w(registry_);
+    auto* grasps = openDemoAt<wizard::GraspPage>(w);
+    QVERIFY(grasps);
+    w.document().edit("many", [](wizard::DocumentState& s) {
+      const auto first = s.cell.part.graspPoints.front();
+      for (int i = 0; i < 40; ++i) s.cell.part.graspPoints.push_back(first);
+    });
+    auto* table = grasps->table();
+    QTest::qWait(20);
+    auto* bar = table->verticalScrollBar();
+    QVERIFY2(bar->maximum() > 10, "the table does not scroll");
+    bar->setValue(bar->maximum() / 2);
+    const int at = bar->value();
+    const int row = table->rowAt(table->viewport()->height() / 2);
+    QVERIFY(row > 0);
+    table->setCurrentCell(0, wizard::GraspPage::Priority);  // a selection far above the view
+    bar->setValue(at);
+    table->item(row, wizard::GraspPage::Priority)->setText("7");
+    QCOMPARE(w.document().cell().part.graspPoints[static_cast<std::size_t>(row)].priority, 7);
+    QCOMPARE(bar->value(), at);
+  }
+
+  // The bin page maps the robot's reach over the bin floor into the 3D view; a change of the
+  // cell makes the map stale and it goes.
+  void binPageChecksTheReach() {
+    wizard::WizardWindow w(registry_);
+    w.setInteractive(false);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openFile(demo_));
+    QVERIFY(w.goTo(1));
+    auto* panel = w.page(1)->findChild<wizard::ReachPanel*>("reachPanel");
+    QVERIFY(panel);
+    QCOMPARE(panel->check(4), 16);
+    QVERIFY2(panel->summary().contains("All 16"), qPrintable(panel->summary()));
+    // PDK_TEST_SCREENSHOTS=DIR keeps a picture of the map, for the docs.
+    if (const QString shots = qEnvironmentVariable("PDK_TEST_SCREENSHOTS"); !shots.isEmpty()) {
+      panel->check(10);
+      QTest::qWait(50);
+      w.grab().save(shots + "/bin_reach.png");
+      QCOMPARE(panel->check(4), 16);
+    }
+    QCOMPARE(w.scene()->cellScene()->reachMarkerCounts(), (std::pair<std::size_t, std::size_t>{16, 16}));
+    w.document().edit("far", [](wizard::DocumentState& s) { s.cell.bin.pose.translation().x() = 2.6; });
+    QVERIFY(panel->summary().isEmpty());
+    QCOMPARE(w.scene()->cellScene()->reachMarkerCounts().first, std::size_t{0});
+    QCOMPARE(panel->check(4), 0);
+    QVERIFY2(panel->summary().contains("0 of 16") && panel->summary().contains("no joint solution"),
+             qPrintable(panel->summary()));
+    QCOMPARE(w.scene()->cellScene()->reachMarkerCounts(), (std::pair<std::size_t, std::size_t>{16, 0}));
   }
 
   // Saving checks the cell the way `pdk validate` does: the archive is written (nothing lost),

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/cell/cell_json.hpp"
+#include "engine/checks/bin_reach.hpp"
 #include "engine/checks/cell_check.hpp"
 
 namespace fs = std::filesystem;
@@ -146,4 +147,25 @@ TEST_F(CellCheck, ABinOutOfReachIsCaught) {
   cell.bin.pose.translation().x() = 2.6;
   cell.camera.worldFromCamera.translation().x() += 1.55;
   EXPECT_TRUE(hasIssue(check(true), "cell.bin.pose", "cannot be reached"));
+}
+
+TEST_F(CellCheck, TheReachMapCoversTheBinAndSaysWhyAPointFails) {
+  auto near = checks::sampleBinReach(cell, dir, 4);
+  ASSERT_TRUE(near) << near.error().describe();
+  ASSERT_EQ(near->size(), 16u);
+  for (const auto& s : *near) {
+    EXPECT_TRUE(s.reachable) << s.why;
+    // On the bin floor's grid, inside the walls, a part's thickness up.
+    const Eigen::Vector3d local = cell.bin.pose.inverse() * s.position;
+    EXPECT_LT(std::abs(local.x()), cell.bin.innerSize.x() / 2);
+    EXPECT_LT(std::abs(local.y()), cell.bin.innerSize.y() / 2);
+    EXPECT_NEAR(local.z(), 0.025, 1e-3);
+  }
+  cell.bin.pose.translation().x() = 2.6;
+  auto far = checks::sampleBinReach(cell, dir, 4);
+  ASSERT_TRUE(far);
+  for (const auto& s : *far) {
+    EXPECT_FALSE(s.reachable);
+    EXPECT_EQ(s.why, "no joint solution");
+  }
 }
