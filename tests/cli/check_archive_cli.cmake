@@ -9,15 +9,7 @@ foreach(var PDK MAKE_CATALOGUE WORK_DIR)
   endif()
 endforeach()
 
-set(failures "")  # one element per failed check
-# check(<failure text> <condition...>): records the text when the condition is false.
-function(check text)
-  if(NOT (${ARGN}))
-    list(APPEND failures "${text}")
-    set(failures "${failures}" PARENT_SCOPE)
-    message(STATUS "FAIL: ${text}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_check.cmake)
 
 # Splits a file into lines without CMake list semantics (fragments hold '\' and '[').
 function(read_lines file out_count prefix)

@@ -12,14 +12,7 @@ endforeach()
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
-set(failures "")
-function(check text)
-  if(NOT (${ARGN}))
-    list(APPEND failures "${text}")
-    set(failures "${failures}" PARENT_SCOPE)
-    message(STATUS "FAIL: ${text}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_check.cmake)
 
 function(run_reach name seed)
   execute_process(
