@@ -48,10 +48,18 @@ Output runPdk(const std::string& args) {
   return o;
 }
 
+fs::path datasetDir() { return fs::temp_directory_path() / ("pdk_frames_" + std::to_string(::getpid())); }
+
+/// Removes the rendered dataset and its copies after the last test.
+struct RemoveDataset : ::testing::Environment {
+  void TearDown() override { fs::remove_all(datasetDir()); }
+};
+const auto* const kRemoveDataset = ::testing::AddGlobalTestEnvironment(new RemoveDataset);
+
 /// The dataset's single-part frames, rendered once for every test.
 const fs::path& dataset() {
   static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("pdk_frames_" + std::to_string(::getpid()));
+    const fs::path d = datasetDir();
     fs::remove_all(d);
     const auto o = runPdk("-q dataset " + std::string(PDK_DEMO_ARCHIVE) + " -o " + d.string() +
                           " --frames 2 --seed 41 --parts-min 1 --parts-max 1");
