@@ -186,6 +186,16 @@ TEST_F(RunnerTest, UnplannableGraspFallsBackToTheNextOne) {
   EXPECT_EQ(report.graspsConsidered, 2);
 }
 
+TEST_F(RunnerTest, AnEmptyGraspAnswerNamesTheGraspSearchsReasonInTheOutcome) {
+  TestWorld::get().reset(1);
+  TestWorld::get().ungraspable = {0};
+  PipelineRunner runner(registry);
+  ASSERT_TRUE(runner.load(makeCell(), makeSpec(), "."));
+  const auto report = runner.runCycle();
+  EXPECT_EQ(report.outcome, CycleOutcome::NoGrasp);
+  EXPECT_NE(report.message.find("cup not sealed"), std::string::npos) << report.message;
+}
+
 TEST_F(RunnerTest, NoPlannableGraspEndsTheCycleAndAvoidsThePart) {
   TestWorld::get().reset(1);
   TestWorld::get().unplannable = {0};

@@ -18,6 +18,7 @@ namespace pdk::pipeline::test {
 struct TestWorld {
   std::set<std::int64_t> partsInBin;
   std::set<std::int64_t> unplannable;  ///< planner fails for grasps on these parts
+  std::set<std::int64_t> ungraspable;  ///< the grasp search finds none on these, and warns why
   std::set<std::int64_t> ungrippable;  ///< gripper reports LostPart for these parts
   std::optional<std::int64_t> held;
   std::optional<std::int64_t> candidate;  ///< part of the last planned pick
@@ -44,6 +45,7 @@ struct TestWorld {
     partsInBin.clear();
     for (int i = 0; i < parts; ++i) partsInBin.insert(i);
     unplannable.clear();
+    ungraspable.clear();
     ungrippable.clear();
     held.reset();
     candidate.reset();
@@ -133,11 +135,18 @@ class TestLocalization : public Localization {
 class TestGrasping : public Grasping {
  public:
   static params::Schema schema() { return {}; }
-  Status configure(const nlohmann::json&, const ServiceContext&) override { return {}; }
+  Status configure(const nlohmann::json&, const ServiceContext& context) override {
+    log_ = context.log;
+    return {};
+  }
   Result<std::vector<Grasp>> computeGrasps(const GraspRequest& request, std::stop_token) override {
     std::vector<Grasp> grasps;
     for (const auto& o : request.objects) {
       if (request.avoidObjectIds.contains(o.id)) continue;
+      if (TestWorld::get().ungraspable.contains(o.id % 100)) {
+        if (log_) log_(LogLevel::Warning, "test: part " + std::to_string(o.id) + ": cup not sealed");
+        continue;
+      }
       Grasp g;
       g.objectId = o.id;
       g.tcpPose = o.pose;
@@ -146,6 +155,9 @@ class TestGrasping : public Grasping {
     }
     return grasps;
   }
+
+ private:
+  std::function<void(LogLevel, const std::string&)> log_;
 };
 
 class TestPlanner : public PathPlanning {
