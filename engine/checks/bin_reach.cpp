@@ -5,6 +5,7 @@
 
 #include "engine/collision/collision_world.hpp"
 #include "engine/geometry/mesh_loader.hpp"
+#include "engine/geometry/part_geometry.hpp"
 #include "engine/robot/urdf_loader.hpp"
 
 namespace pdk::checks {
@@ -69,11 +70,8 @@ Result<std::vector<ReachSample>> sampleBinReach(const cell::Cell& cell,
     height = 0;
     auto mesh = geometry::loadTriangleMesh(dataDir / cell.part.mesh, cell.part.meshScale,
                                            "cell.part.mesh");
-    if (mesh && !mesh->vertices.empty()) {
-      Eigen::Vector3d lo = mesh->vertices.front(), hi = lo;
-      for (const auto& p : mesh->vertices) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-      height = (hi - lo).minCoeff();
-    }
+    if (mesh && !mesh->vertices.empty())
+      height = geometry::boundingBox(mesh->vertices).sizes().minCoeff();
   }
   return sampleBinReach(cell, **robot, *world, grid, height);
 }

@@ -9,11 +9,8 @@ namespace pdk::checks {
 std::vector<params::Issue> checkCell(const cell::Cell& cell, const std::filesystem::path& dataDir,
                                      const CellCheckOptions& options) {
   std::vector<params::Issue> issues;
-  checkFiles(cell, dataDir, issues);
-  if (cell.part.mesh.empty()) return issues;
-  auto partMesh = geometry::loadTriangleMesh(dataDir / cell.part.mesh, cell.part.meshScale,
-                                             "cell.part.mesh");
-  if (!partMesh) return issues;  // checkFiles named it
+  const auto partMesh = checkFiles(cell, dataDir, issues);
+  if (!partMesh) return issues;  // checkFiles named why
   checkPart(cell, *partMesh, options, issues);
   // A robot whose files are missing was named above; its reach cannot be checked.
   const bool robotFilesOk = std::none_of(issues.begin(), issues.end(), [](const params::Issue& i) {

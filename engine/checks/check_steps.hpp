@@ -14,9 +14,11 @@
 namespace pdk::checks {
 
 /// Every file the cell names is inside `dataDir` and readable, the robot's URDF meshes
-/// resolved the way a run resolves them but from the archive alone.
-void checkFiles(const cell::Cell& cell, const std::filesystem::path& dataDir,
-                std::vector<params::Issue>& out);
+/// resolved the way a run resolves them but from the archive alone. Returns the part's mesh
+/// (metres, part frame) when it could be read, for the checks that follow.
+std::optional<geometry::TriangleSoup> checkFiles(const cell::Cell& cell,
+                                                 const std::filesystem::path& dataDir,
+                                                 std::vector<params::Issue>& out);
 
 /// The part's size against its unit, the bin and the camera; grasp points on its surface,
 /// pointing into it, and a vacuum cup that seals there. `partMesh` in metres, part frame.

@@ -17,19 +17,24 @@ bool isInside(const fs::path& file, const fs::path& dir) {
   return end == d.end();
 }
 
-/// The mesh at `path` of role `field` loads; named when it does not.
-void checkMesh(const fs::path& dataDir, const std::string& file, double scale,
-               const std::string& field, std::vector<params::Issue>& out) {
-  if (file.empty()) return;
+/// The mesh `file` of role `field`, loaded; named in `out` when it is missing or unreadable.
+std::optional<geometry::TriangleSoup> checkMesh(const fs::path& dataDir, const std::string& file,
+                                                double scale, const std::string& field,
+                                                std::vector<params::Issue>& out) {
+  if (file.empty()) return std::nullopt;
   const fs::path path = dataDir / file;
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     out.push_back({field, "'" + file + "' is not in the archive; add the file (the wizard copies "
                           "it when you choose it) or correct the path"});
-    return;
+    return std::nullopt;
   }
-  if (auto mesh = geometry::loadTriangleMesh(path, scale, field); !mesh)
+  auto mesh = geometry::loadTriangleMesh(path, scale, field);
+  if (!mesh) {
     out.push_back({field, mesh.error().message + "; export the model again as STL, OBJ, PLY or DAE"});
+    return std::nullopt;
+  }
+  return std::move(*mesh);
 }
 
 void checkUrdfMeshes(const cell::Cell& cell, const fs::path& dataDir,
@@ -83,23 +88,25 @@ void checkUrdfMeshes(const cell::Cell& cell, const fs::path& dataDir,
 
 }  // namespace
 
-void checkFiles(const cell::Cell& cell, const fs::path& dataDir, std::vector<params::Issue>& out) {
+std::optional<geometry::TriangleSoup> checkFiles(const cell::Cell& cell, const fs::path& dataDir,
+                                                 std::vector<params::Issue>& out) {
   for (std::size_t i = 0; i < cell.environment.size(); ++i)
     checkMesh(dataDir, cell.environment[i].mesh, cell.environment[i].scale,
               "cell.environment[" + std::to_string(i) + "].mesh", out);
   if (cell.part.mesh.empty())
     out.push_back({"cell.part.mesh", "the cell has no part model; choose the part's CAD file"});
-  checkMesh(dataDir, cell.part.mesh, cell.part.meshScale, "cell.part.mesh", out);
+  auto partMesh = checkMesh(dataDir, cell.part.mesh, cell.part.meshScale, "cell.part.mesh", out);
   checkMesh(dataDir, cell.tool.mesh, cell.tool.meshScale, "cell.tool.mesh", out);
-  if (cell.robot.urdf.empty()) return;
+  if (cell.robot.urdf.empty()) return partMesh;
   std::error_code ec;
   if (!fs::is_regular_file(dataDir / cell.robot.urdf, ec)) {
     out.push_back({"cell.robot.urdf", "'" + cell.robot.urdf + "' is not in the archive; add the "
                                       "robot's URDF with its meshes (the wizard's robot page "
                                       "imports both)"});
-    return;
+    return partMesh;
   }
   checkUrdfMeshes(cell, dataDir, out);
+  return partMesh;
 }
 
 }  // namespace pdk::checks

@@ -18,12 +18,7 @@ constexpr double kFewestPixels = 10;     ///< a part narrower in the image canno
 
 /// Edge lengths of the part's axis-aligned box (part frame), largest first.
 Eigen::Vector3d sortedExtents(const geometry::TriangleSoup& mesh) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (const auto& v : mesh.vertices) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  Eigen::Vector3d e = hi - lo;
+  Eigen::Vector3d e = geometry::boundingBox(mesh.vertices).sizes();
   std::sort(e.data(), e.data() + 3, std::greater<>());
   return e;
 }

@@ -9,6 +9,7 @@
 #include "engine/checks/check_steps.hpp"
 #include "engine/collision/collision_world.hpp"
 #include "engine/core/text.hpp"
+#include "engine/geometry/part_geometry.hpp"
 #include "engine/robot/urdf_loader.hpp"
 
 namespace pdk::checks {
@@ -43,12 +44,7 @@ void checkJointPose(const robot::RobotModel& robot, const collision::CollisionWo
 
 /// Smallest part thickness: the TCP of a top-down pick sits that far above the bin floor.
 double partThickness(const geometry::TriangleSoup& mesh) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (const auto& v : mesh.vertices) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  return (hi - lo).minCoeff();
+  return geometry::boundingBox(mesh.vertices).sizes().minCoeff();
 }
 
 void checkBinReach(const cell::Cell& cell, const robot::RobotModel& robot,

@@ -10,6 +10,12 @@
 
 namespace pdk::geometry {
 
+Eigen::AlignedBox3d boundingBox(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::AlignedBox3d box;
+  for (const auto& p : points) box.extend(p);
+  return box;
+}
+
 double diameter(std::vector<Eigen::Vector3d> points) {
   std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) {
     return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());

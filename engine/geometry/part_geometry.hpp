@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "engine/cell/cell.hpp"
 #include "engine/core/pose.hpp"
@@ -15,6 +16,9 @@ namespace pdk::geometry {
 /// over the extreme points along 1000 directions, which the true diameter's ends are among as
 /// the directions get dense).
 double diameter(std::vector<Eigen::Vector3d> points);
+
+/// The smallest axis-aligned box holding the points (an empty box for none).
+Eigen::AlignedBox3d boundingBox(const std::vector<Eigen::Vector3d>& points);
 
 /// The rotations of a part symmetry about model z: n-fold gives n rotations, a continuous
 /// symmetry `continuousSteps` of them; identity first.

@@ -7,6 +7,7 @@
 
 #include "engine/collision/collision_world.hpp"
 #include "engine/core/text.hpp"
+#include "engine/geometry/part_geometry.hpp"
 #include "engine/grasping/grasp_candidates.hpp"
 #include "engine/grasping/scene_cloud.hpp"
 #include "engine/robot/robot_model.hpp"
@@ -113,13 +114,9 @@ Status GripperGrasping::configureCommon(const nlohmann::json& p, const ServiceCo
                                          "cell.part.mesh");
   if (!mesh) return std::unexpected(mesh.error());
   partMesh_ = std::move(*mesh);
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
-  for (const auto& v : partMesh_.vertices) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  partBoxCentre_ = (lo + hi) / 2;
-  partBoxSize_ = hi - lo;
+  const auto box = geometry::boundingBox(partMesh_.vertices);
+  partBoxCentre_ = box.center();
+  partBoxSize_ = box.sizes();
 
   const auto order = grasping::pickOrderFromString(p.at("strategy").get<std::string>());
   if (!order)

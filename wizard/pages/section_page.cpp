@@ -11,6 +11,7 @@
 #include "app/widgets/schema_form.hpp"
 #include "engine/cell/cell_json.hpp"
 #include "engine/geometry/mesh_loader.hpp"
+#include "engine/geometry/part_geometry.hpp"
 #include "wizard/pages/reach_panel.hpp"
 #include "wizard/scene_panel.hpp"
 
@@ -57,12 +58,7 @@ QStringList missingModel(const Document& doc, const std::string& path, const QSt
 QString describeSize(const fs::path& file, double scale) {
   auto mesh = geometry::loadTriangleMesh(file, scale, "model");
   if (!mesh) return QString::fromStdString(mesh.error().message);
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (const auto& v : mesh->vertices) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  const Eigen::Vector3d e = (hi - lo) * 1e3;
+  const Eigen::Vector3d e = geometry::boundingBox(mesh->vertices).sizes() * 1e3;
   QString text = qtl(QT_TRANSLATE_NOOP("CellForms", "Size: %1 x %2 x %3 mm"))
                      .arg(e.x(), 0, 'f', 1)
                      .arg(e.y(), 0, 'f', 1)
