@@ -11,7 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "engine/cell/cell_json.hpp"
+#include "bench/demo_cell.hpp"
 #include "engine/sim/simulated_cell.hpp"
 #include "plugins/capture_virtual/virtual_capture.hpp"
 
@@ -19,13 +19,7 @@ namespace {
 
 using pdk::capture_virtual::VirtualCapture;
 
-const pdk::cell::Cell& demoCell() {
-  static const pdk::cell::Cell cell = [] {
-    std::ifstream in(std::string(PDK_SOURCE_DIR) + "/resources/cells/demo/cell.json");
-    return pdk::cell::cellFromJson(nlohmann::json::parse(in)).value();
-  }();
-  return cell;
-}
+using pdk::bench::demoCell;
 
 /// A configured (not connected) camera over a fresh simulation.
 struct Rig {

@@ -12,7 +12,7 @@
 
 #include "app/cli/evaluation/bop_dataset.hpp"
 #include "app/cli/evaluation/evaluation.hpp"
-#include "engine/cell/cell_json.hpp"
+#include "bench/demo_cell.hpp"
 #include "engine/core/heap.hpp"
 #include "plugins/localization_common/model_cloud.hpp"
 #include "plugins/localization_ppf/ppf_localization.hpp"
@@ -35,11 +35,7 @@ int main(int argc, char** argv) {
     std::cerr << frame.error().describe() << "\n";
     return 1;
   }
-  std::ifstream in(std::string(PDK_SOURCE_DIR) + "/resources/cells/demo/cell.json");
-  cell::Cell cell = cell::cellFromJson(nlohmann::json::parse(in)).value();
-  const cell::Cell fromData = cli::evaluation::datasetCell(*dataset);
-  cell.part.mesh = fromData.part.mesh;
-  cell.part.meshScale = fromData.part.meshScale;
+  cell::Cell cell = bench::demoCellWithPartOf(*dataset);
   ServiceContext context;
   context.cell = &cell;
   context.log = [](LogLevel, const std::string& line) { std::cerr << line << "\n"; };

@@ -14,7 +14,7 @@
 #include "app/cli/evaluation/bop_dataset.hpp"
 #include "app/cli/evaluation/evaluation.hpp"
 #include "bench/pcl_baselines/pcl_pipelines.hpp"
-#include "engine/cell/cell_json.hpp"
+#include "bench/demo_cell.hpp"
 #include "engine/core/heap.hpp"
 #include "plugins/localization_ppf/ppf_localization.hpp"
 
@@ -34,11 +34,7 @@ int main(int argc, char** argv) {
   cli::evaluation::EvalOptions options;
   if (argc > 2) options.maxFrames = std::stoul(argv[2]);
   const std::string methods = argc > 3 ? argv[3] : "ppf,shot,fpfh";
-  std::ifstream in(std::string(PDK_SOURCE_DIR) + "/resources/cells/demo/cell.json");
-  cell::Cell cell = cell::cellFromJson(nlohmann::json::parse(in)).value();
-  const cell::Cell fromData = cli::evaluation::datasetCell(*dataset);
-  cell.part.mesh = fromData.part.mesh;
-  cell.part.meshScale = fromData.part.meshScale;
+  cell::Cell cell = bench::demoCellWithPartOf(*dataset);
   ServiceContext context;
   context.cell = &cell;
   std::printf("| method | frames | detectable | TP | FP | recall | precision | median s/frame | mean s/frame |\n");
