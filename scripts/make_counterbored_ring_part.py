@@ -23,6 +23,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from make_demo_robot_meshes import write_stl  # noqa: E402
+from make_hat_part import check_edges_paired, cross, dot  # noqa: E402
 
 OUTER_RADIUS = 0.062
 THICKNESS = 0.012
@@ -60,20 +61,8 @@ def build_mesh():
 
 
 def check_closed_outward(vertices, triangles):
-    edges = {}
-    for t in triangles:
-        for k in range(3):
-            e = (t[k], t[(k + 1) % 3])
-            edges[e] = edges.get(e, 0) + 1
-    for (a, b), count in edges.items():
-        if count != 1 or edges.get((b, a)) != 1:
-            raise RuntimeError(f"edge {a}-{b} is not shared by exactly two opposite triangles")
-
-    def det(p, q, r):
-        return (p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0])
-                + p[2] * (q[0] * r[1] - q[1] * r[0]))
-
-    volume = sum(det(vertices[a], vertices[b], vertices[c]) for a, b, c in triangles) / 6
+    check_edges_paired(triangles)
+    volume = sum(dot(vertices[a], cross(vertices[b], vertices[c])) for a, b, c in triangles) / 6
     poly = profile()
     pairs = list(zip(poly, poly[1:] + poly[:1]))
     area = 0.5 * sum(p[0] * q[1] - q[0] * p[1] for p, q in pairs)

@@ -95,7 +95,9 @@ def dot(a, b):
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
-def check_closed_outward(vertices, triangles):
+def check_edges_paired(triangles):
+    """Raises unless every directed edge has exactly one opposite twin: a closed, consistently
+    wound surface."""
     edges = {}
     for t in triangles:
         for k in range(3):
@@ -104,6 +106,10 @@ def check_closed_outward(vertices, triangles):
     for (a, b), count in edges.items():
         if count != 1 or edges.get((b, a)) != 1:
             raise RuntimeError(f"edge {a}-{b} is not shared by exactly two opposite triangles")
+
+
+def check_closed_outward(vertices, triangles):
+    check_edges_paired(triangles)
     volume = sum(dot(vertices[a], cross(vertices[b], vertices[c])) for a, b, c in triangles) / 6
     expected = signed_area(profile()) * LENGTH
     if abs(volume - expected) > 1e-6 * expected:
