@@ -16,6 +16,11 @@ packages=(
   libqt6opengl6-dev libgl1-mesa-dev libvtk9-dev
   # tests, benchmarks, headless rendering
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri
+  # real devices: Modbus TCP tools and PLCs (libmodbus; the tests' PLC emulator runs on pymodbus),
+  # GenICam cameras (Aravis; its fake GigE Vision camera serves the tests)
+  libmodbus-dev python3-pymodbus libaravis-dev aravis-tools
+  # the Python level: the pickingdk module and its tests
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 SUDO=""
