@@ -42,3 +42,14 @@ foreach(plugin pdk_capture_virtual pdk_localization_virtual)
 endforeach()
 include(GoogleTest)
 gtest_discover_tests(test_sweep_cli DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# The studies' outputs for fixed seeds stay what they were (studies_golden/; measured time
+# columns left out of the comparison, everything else byte for byte).
+add_test(NAME cli_studies_golden
+         COMMAND ${CMAKE_COMMAND}
+                 -DPDK=$<TARGET_FILE:pdk>
+                 -DARCHIVE=${PDK_DEMO_ARCHIVE}
+                 -DPLUGIN_DIR=${PDK_BUILD_PLUGIN_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_studies_golden
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_studies_golden.cmake)
+set_tests_properties(cli_studies_golden PROPERTIES TIMEOUT 300)
