@@ -1,6 +1,7 @@
 #include "plugins/grasping_gripper/gripper_grasping.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -24,10 +25,54 @@ Pose alongApproach(const Pose& tcp, double distance) {
   return tcp * shift;
 }
 
+/// Why the candidates of one grasp point were rejected, grouped by check: "5x the cup's rim is
+/// not sealed ... (20% ...); 3x no inverse-kinematics solution ...". A rejection's kind is its
+/// text without numbers and without the detail in parentheses; the first message of each kind is
+/// kept as its example.
+class RejectionTally {
+ public:
+  void add(const std::string& why) {
+    std::string kind;
+    int depth = 0;
+    for (const char c : why) {
+      if (c == '(') ++depth;
+      if (depth == 0 && !std::isdigit(static_cast<unsigned char>(c))) kind += c;
+      if (c == ')' && depth > 0) --depth;
+    }
+    auto [it, inserted] = kinds_.try_emplace(kind, Kind{why, 0, kinds_.size()});
+    ++it->second.count;
+    ++total_;
+  }
+  bool empty() const { return total_ == 0; }
+  std::string summary() const {
+    std::vector<const Kind*> sorted;
+    for (const auto& [key, kind] : kinds_) sorted.push_back(&kind);
+    std::sort(sorted.begin(), sorted.end(), [](const Kind* a, const Kind* b) {
+      return a->count != b->count ? a->count > b->count : a->order < b->order;
+    });
+    if (total_ == 1) return sorted.front()->example;
+    std::string out = std::to_string(total_) + " candidates rejected: ";
+    for (std::size_t i = 0; i < sorted.size(); ++i)
+      out += (i ? "; " : "") + std::to_string(sorted[i]->count) + "x " + sorted[i]->example;
+    return out;
+  }
+
+ private:
+  struct Kind {
+    std::string example;
+    std::size_t count = 0;
+    std::size_t order = 0;
+  };
+  std::map<std::string, Kind> kinds_;
+  std::size_t total_ = 0;
+};
+
 }  // namespace
 
 GripperGrasping::GripperGrasping() = default;
 GripperGrasping::~GripperGrasping() = default;
+
+double GripperGrasping::maxToolTilt() const { return std::numbers::pi; }
 
 std::vector<params::Descriptor> GripperGrasping::commonSchema() {
   using namespace params;
@@ -174,17 +219,21 @@ std::optional<std::string> GripperGrasping::checkCandidate(const ObjectPose& obj
       return "the " + shape.name + " would hit the " + *wall;
   }
   if (tool_->hasScene()) {
-    // The part being picked is not an obstacle: ignore contacts within its bounding box.
+    // The part being picked is not an obstacle: ignore contacts within its bounding box, grown
+    // by a voxel's diagonal. A contact lies anywhere in an occupied voxel, and a voxel holding a
+    // point of the part's surface reaches up to that far from it: with less, the voxels of a
+    // tilted crown poke into the cup just above the face and the part blocks its own grasp.
     Pose ignore = object.pose;
     ignore.translation() = object.pose * partBoxCentre_;
-    const Eigen::Vector3d ignoreSize = partBoxSize_ + Eigen::Vector3d::Constant(octreeResolution_);
+    const Eigen::Vector3d ignoreSize =
+        partBoxSize_ + Eigen::Vector3d::Constant(2 * std::sqrt(3.0) * octreeResolution_);
     for (const auto& shape : fit.shapes) {
       const ToolShape swept = sweptAlongApproach(shape, point.approachDistance, 0.0);
       const auto contacts =
           tool_->sceneContacts(swept, tcp, ignore, ignoreSize, maxSceneContacts_ + 1);
       if (contacts > maxSceneContacts_)
-        return "the " + shape.name + " would hit a neighbouring part (" + std::to_string(contacts) +
-               " contacts with the scene cloud)";
+        return "the " + shape.name + " would hit a neighbouring part (more than " +
+               std::to_string(maxSceneContacts_) + " scene voxels in its path, max_scene_contacts)";
     }
   }
   if (!checkIk_ && !checkRobot_) return std::nullopt;
@@ -219,8 +268,10 @@ void GripperGrasping::graspsFor(const ObjectPose& object, const PointCloud* worl
       grasping::symmetricPartPoses(object.pose, cell_.part.symmetry, symmetrySteps_);
   std::size_t found = 0;
   for (int i = 0; i < static_cast<int>(cell_.part.graspPoints.size()); ++i) {
-    const auto& point = cell_.part.graspPoints[static_cast<std::size_t>(i)];
-    std::string firstRejection;
+    // Tilting the tool further off the surface than it can hold only yields rejected candidates.
+    cell::GraspPoint point = cell_.part.graspPoints[static_cast<std::size_t>(i)];
+    point.tiltTolerance = std::min(point.tiltTolerance, maxToolTilt());
+    RejectionTally rejected;
     std::size_t foundHere = 0;
     int variant = 0;
     for (const auto& partPose : partPoses) {
@@ -235,7 +286,7 @@ void GripperGrasping::graspsFor(const ObjectPose& object, const PointCloud* worl
         auto upright = grasping::uprightGraspPose(onPart, point, cell_.bin, maxApproachTilt_, tilt,
                                                   correction);
         if (auto* why = std::get_if<std::string>(&upright)) {
-          if (firstRejection.empty()) firstRejection = *why;
+          rejected.add(*why);
           continue;
         }
         for (const auto& leaned : grasping::leanedVariants(std::get<Pose>(upright), onPart, point,
@@ -244,7 +295,7 @@ void GripperGrasping::graspsFor(const ObjectPose& object, const PointCloud* worl
             if (found >= maxGraspsPerPart_ || stop.stop_requested()) break;
             std::vector<double> q;
             if (auto why = checkCandidate(object, tcp, i, seed, q)) {
-              if (firstRejection.empty()) firstRejection = *why;
+              rejected.add(*why);
               ++variant;
               continue;
             }
@@ -269,7 +320,7 @@ void GripperGrasping::graspsFor(const ObjectPose& object, const PointCloud* worl
     if (foundHere == 0)
       rejections_.push_back(
           "part " + std::to_string(object.id) + ", grasp point " + std::to_string(i) + ": " +
-          (firstRejection.empty() ? std::string("enough grasps found before it") : firstRejection));
+          (rejected.empty() ? std::string("enough grasps found before it") : rejected.summary()));
   }
 }
 

@@ -54,6 +54,10 @@ class GripperGrasping : public Grasping {
                          const std::string& who);
   /// The tool at a TCP pose given in the part frame, for grasp point `pointIndex`.
   virtual ToolFit fitTool(const Pose& partFromTcp, int pointIndex) const = 0;
+  /// Largest angle (rad) between the approach and the surface normal at which the tool still
+  /// holds, such as a suction cup's seal angle. The search tilts a grasp point towards the
+  /// vertical by no more than this, whatever the point's own tilt tolerance allows.
+  virtual double maxToolTilt() const;
 
   /// Distance from the TCP back to the flange along the approach axis.
   double toolLength() const { return toolLength_; }

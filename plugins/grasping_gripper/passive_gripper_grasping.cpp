@@ -102,6 +102,11 @@ Status PassiveGripperGrasping::configure(const nlohmann::json& p, const ServiceC
   return {};
 }
 
+double PassiveGripperGrasping::maxToolTilt() const {
+  // 80 % of the tolerance: the rest is left for the localization's error in the part's tilt.
+  return std::atan(0.8 * surfaceTolerance_ / cupRadius_);
+}
+
 ToolFit PassiveGripperGrasping::fitTool(const Pose& partFromTcp, int) const {
   ToolFit fit;
   const auto support =
@@ -130,6 +135,7 @@ ToolFit PassiveGripperGrasping::fitTool(const Pose& partFromTcp, int) const {
   cup.radius = cupRadius_;
   cup.length = cupHeight_;
   cup.tcpFromShape.translation() = Eigen::Vector3d(0, 0, -(contactDepth_ + cupHeight_ / 2));
+  cup.padFront = false;  // its face meets the part
   fit.shapes.push_back(cup);
   const double bodyLength = toolLength() - contactDepth_ - cupHeight_;
   if (bodyLength > 1e-3) {

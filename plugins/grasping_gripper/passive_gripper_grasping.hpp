@@ -15,6 +15,9 @@ class PassiveGripperGrasping : public GripperGrasping {
 
  protected:
   ToolFit fitTool(const Pose& partFromTcp, int pointIndex) const override;
+  /// The face's seal angle: the tilt at which its rim leaves a flat surface by most of the
+  /// surface tolerance.
+  double maxToolTilt() const override;
 
  private:
   bool vacuum_ = true;

@@ -37,15 +37,19 @@ struct NamedObstacle {
 
 ToolShape sweptAlongApproach(const ToolShape& shape, double distance, double padding) {
   ToolShape out = shape;
-  // Stretch along the shape's z (the approach axis) by `distance`, towards the flange.
+  // Stretch along the shape's z (the approach axis) by `distance`, towards the flange, and grow
+  // it by the padding at the back, the sides and, unless the shape's face meets the part, at
+  // the front.
+  const double front = shape.padFront ? padding : 0.0;
   Pose shift = Pose::Identity();
-  shift.translation() = Eigen::Vector3d(0, 0, -distance / 2);
+  shift.translation() = Eigen::Vector3d(0, 0, -(distance + padding - front) / 2);
   out.tcpFromShape = shift * shape.tcpFromShape;
+  const double length = distance + padding + front;
   if (shape.kind == ToolShape::Kind::Cylinder) {
-    out.length = shape.length + distance + 2 * padding;
+    out.length = shape.length + length;
     out.radius = shape.radius + padding;
   } else {
-    out.size = shape.size + Eigen::Vector3d(2 * padding, 2 * padding, distance + 2 * padding);
+    out.size = shape.size + Eigen::Vector3d(2 * padding, 2 * padding, length);
   }
   return out;
 }

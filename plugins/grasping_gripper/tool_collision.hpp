@@ -23,9 +23,14 @@ struct ToolShape {
   Eigen::Vector3d size{0, 0, 0};         ///< box edge lengths
   double radius = 0;                     ///< cylinder
   double length = 0;                     ///< cylinder, along z, centred
+  /// Whether the padding also grows the shape's front (its +z end). A suction cup's or magnet's
+  /// face is meant to touch the part, so padding in front of it would keep the face off thin
+  /// parts lying on the floor; a finger's tip is padded.
+  bool padFront = true;
 };
 
-/// The shape swept by moving it `distance` m along the TCP's -Z axis and grown by `padding` m.
+/// The shape swept by moving it `distance` m along the TCP's -Z axis and grown by `padding` m
+/// (not at the front where `padFront` is false).
 /// Its z extent must be along TCP z (boxes and cylinders aligned with the approach).
 ToolShape sweptAlongApproach(const ToolShape& shape, double distance, double padding);
 

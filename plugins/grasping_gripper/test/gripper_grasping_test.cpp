@@ -219,6 +219,89 @@ TEST(PassiveGripper, ACupOnATiltedPartTiltsOnlyAsFarAsTheRobotNeeds) {
   }
 }
 
+TEST(PassiveGripper, TheCupTiltsOffTheFaceNoFurtherThanItSeals) {
+  // A plate tilted 20 deg with a 0.5 rad (29 deg) tilt tolerance: turning the cup upright by the
+  // whole tolerance would leave it 20 deg off the face, where its rim cannot seal. The search
+  // turns it by the seal angle instead, atan(0.8 x 2 mm lip / 15 mm radius) = 6.1 deg: the most
+  // upright approach on which the cup still seals.
+  const auto c = demoCell({0.08, 0.08, 0.01}, kPi, 0.5);
+  PassiveGripperGrasping g;
+  ASSERT_TRUE(configure(g, c, kNoRobot));
+  ObjectPose tilted;
+  tilted.id = 4;
+  tilted.score = 0.9;
+  tilted.pose = c.bin.pose * poseFromXyzRpy({0, 0, 0.05}, {0, 20 * kPi / 180, 0});
+  GraspRequest request;
+  request.objects = {tilted};
+  auto grasps = g.computeGrasps(request, {});
+  ASSERT_TRUE(grasps);
+  ASSERT_FALSE(grasps->empty()) << joined(g.rejections());
+  const double sealAngle = std::atan(0.8 * 2.0 / 15.0);
+  const Eigen::Vector3d faceNormal = tilted.pose.linear().col(2);
+  const Eigen::Vector3d approach = grasps->front().tcpPose.linear().col(2);
+  EXPECT_NEAR(std::acos(std::clamp(-approach.dot(faceNormal), -1.0, 1.0)), sealAngle, 1e-6);
+  EXPECT_NEAR(std::acos(std::clamp(-approach.z(), -1.0, 1.0)), 20 * kPi / 180 - sealAngle, 1e-6);
+  // A stiffer lip seals at a smaller angle, and the cup tilts less.
+  PassiveGripperGrasping stiff;
+  ASSERT_TRUE(configure(stiff, c,
+                        {{"surface_tolerance", 0.5}, {"check_ik", false}, {"check_robot", false}}));
+  grasps = stiff.computeGrasps(request, {});
+  ASSERT_TRUE(grasps);
+  ASSERT_FALSE(grasps->empty()) << joined(stiff.rejections());
+  const Eigen::Vector3d stiffApproach = grasps->front().tcpPose.linear().col(2);
+  EXPECT_NEAR(std::acos(std::clamp(-stiffApproach.dot(faceNormal), -1.0, 1.0)),
+              std::atan(0.8 * 0.5 / 15.0), 1e-6);
+}
+
+TEST(PassiveGripper, ATiltedPartsOwnSurfaceIsNoObstacle) {
+  // The scene cloud's 4 mm voxels holding a tilted face reach up to a voxel's diagonal above it,
+  // into the cup just above the face: they are the part itself, not a neighbour.
+  const Eigen::Vector3d size(0.08, 0.08, 0.01);
+  const auto c = demoCell(size, kPi, 0.5);
+  PassiveGripperGrasping g;
+  ASSERT_TRUE(configure(g, c, kNoRobot));
+  for (const double tiltDeg : {0.0, 15.0, 25.0, 35.0}) {
+    ObjectPose part;
+    part.id = 5;
+    part.score = 0.9;
+    part.pose = c.bin.pose * poseFromXyzRpy({0.01, 0.02, 0.05},
+                                            {tiltDeg * kPi / 180, 0.3 * tiltDeg * kPi / 180, 0.4});
+    const Frame alone = topFaces(c, {{part, size}});
+    GraspRequest request;
+    request.frame = &alone;
+    request.objects = {part};
+    auto grasps = g.computeGrasps(request, {});
+    ASSERT_TRUE(grasps);
+    EXPECT_FALSE(grasps->empty()) << "tilted " << tiltDeg << " deg: " << joined(g.rejections());
+  }
+}
+
+TEST(PassiveGripper, AThinSheetOnTheFloorIsPickedWithTheDefaultPadding) {
+  // A 1.5 mm sheet lying flat: the cup's face meets the sheet 1.5 mm above the floor. The 5 mm
+  // padding keeps the cup's sides and back off the bin, not its face off the part.
+  const auto c = demoCell({0.1, 0.1, 0.0015}, kPi, 0.3);
+  PassiveGripperGrasping g;
+  ASSERT_TRUE(configure(g, c, kNoRobot));
+  GraspRequest request;
+  request.objects = {partAt(6, c, {0, 0, 0})};
+  auto grasps = g.computeGrasps(request, {});
+  ASSERT_TRUE(grasps);
+  EXPECT_FALSE(grasps->empty()) << joined(g.rejections());
+  // The padding still keeps the tool off the walls: a 120 mm body over the same sheet, its axis
+  // 60 mm from a wall, leaves no room for it.
+  const double nearWall = c.bin.innerSize.x() / 2 - 0.05 - 0.01;
+  PassiveGripperGrasping upright;
+  ASSERT_TRUE(configure(upright, demoCell({0.1, 0.1, 0.0015}, kPi, 0.0),
+                        {{"body_diameter", 120.0}, {"check_ik", false}, {"check_robot", false}}));
+  request.objects = {partAt(8, c, {nearWall, 0, 0})};
+  grasps = upright.computeGrasps(request, {});
+  ASSERT_TRUE(grasps);
+  EXPECT_TRUE(grasps->empty());
+  ASSERT_EQ(upright.rejections().size(), 1u);
+  EXPECT_NE(upright.rejections()[0].find("bin wall +x"), std::string::npos)
+      << upright.rejections()[0];
+}
+
 TEST(PassiveGripper, GraspThatWouldHitTheBinWallIsRejected) {
   const auto c = demoCell({0.06, 0.06, 0.04}, kPi, 0.0);
   PassiveGripperGrasping g;
