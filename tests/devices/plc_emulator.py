@@ -106,7 +106,7 @@ class PlcProgram:
         self.was_holding = False
         self.cut_link_ms = 0
         self.holding.setValues(HR_OVERRIDE, [100])
-        self.publish()
+        self.scan(0.0)  # the process image is complete before the first client connects
 
     def hr(self, address):
         return self.holding.getValues(address, 1)[0]
