@@ -23,9 +23,9 @@ if(TARGET pdk_gui_view)
     PDK_DEMO_ARCHIVE="${CMAKE_BINARY_DIR}/resources/cells/demo.pdk")
 endif()
 
-if(TARGET pdk_localization_ppf_core AND TARGET pdk_evaluation)
+if(TARGET pdk_localization_ppf_core AND TARGET pdk_studies)
   pdk_benchmark(bench_ppf_probe ppf_probe.cpp)
-  target_link_libraries(bench_ppf_probe PRIVATE pdk_localization_ppf_core pdk_evaluation)
+  target_link_libraries(bench_ppf_probe PRIVATE pdk_localization_ppf_core pdk_studies)
 endif()
 
 # Planning: OMPLPlanner against stock OMPL RRTConnect with the same FCL world (a timed CLI).
@@ -42,14 +42,14 @@ endif()
 
 # PPFLocalization against PCL's SHOT+GC and FPFH+prerejective pipelines (bench/pcl_baselines):
 # PCL through pkg-config (PLATFORM-NOTES), only in the harness's .cpp files.
-if(TARGET pdk_localization_ppf_core AND TARGET pdk_evaluation)
+if(TARGET pdk_localization_ppf_core AND TARGET pdk_studies)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(PCL_BASELINES REQUIRED IMPORTED_TARGET pcl_recognition pcl_registration
                     pcl_features pcl_filters pcl_kdtree pcl_common)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
   add_executable(bench_pcl_baselines pcl_baselines/main.cpp pcl_baselines/pcl_common.cpp
                  pcl_baselines/shot_gc.cpp pcl_baselines/fpfh_prerejective.cpp)
-  target_link_libraries(bench_pcl_baselines PRIVATE pdk_localization_ppf_core pdk_evaluation
+  target_link_libraries(bench_pcl_baselines PRIVATE pdk_localization_ppf_core pdk_studies
                         PkgConfig::PCL_BASELINES OpenMP::OpenMP_CXX)
   target_include_directories(bench_pcl_baselines PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(bench_pcl_baselines PRIVATE PDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,7 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/cli/evaluation/bop_dataset.hpp"
+#include "engine/io/bop_reader.hpp"
+#include "engine/studies/evaluation_run.hpp"
 #include "engine/cell/cell_json.hpp"
 
 namespace pdk::bench {
@@ -22,9 +23,9 @@ inline const cell::Cell& demoCell() {
 }
 
 /// The demo cell whose part is the dataset's model (file and unit).
-inline cell::Cell demoCellWithPartOf(const cli::evaluation::BopDataset& dataset) {
+inline cell::Cell demoCellWithPartOf(const io::BopDataset& dataset) {
   cell::Cell cell = demoCell();
-  const cell::Cell fromData = cli::evaluation::datasetCell(dataset);
+  const cell::Cell fromData = studies::evaluation::datasetCell(dataset);
   cell.part.mesh = fromData.part.mesh;
   cell.part.meshScale = fromData.part.meshScale;
   return cell;

@@ -10,8 +10,8 @@
 #include <fstream>
 #include <iostream>
 
-#include "app/cli/evaluation/bop_dataset.hpp"
-#include "app/cli/evaluation/evaluation.hpp"
+#include "engine/io/bop_reader.hpp"
+#include "engine/studies/evaluation.hpp"
 #include "bench/demo_cell.hpp"
 #include "engine/core/heap.hpp"
 #include "plugins/localization_common/model_cloud.hpp"
@@ -25,12 +25,12 @@ int main(int argc, char** argv) {
     std::cerr << "usage: bench_ppf_probe DATASET IMAGE [PARAMS_JSON]\n";
     return 2;
   }
-  auto dataset = cli::evaluation::openBopDataset(argv[1]);
+  auto dataset = io::openBopDataset(argv[1]);
   if (!dataset) {
     std::cerr << dataset.error().describe() << "\n";
     return 1;
   }
-  auto frame = cli::evaluation::loadBopFrame(*dataset, std::stoul(argv[2]));
+  auto frame = io::loadBopFrame(*dataset, std::stoul(argv[2]));
   if (!frame) {
     std::cerr << frame.error().describe() << "\n";
     return 1;
@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
   const Pose cameraFromWorld = frame->worldFromCamera.inverse();
   // MSSD of a camera-frame pose to ground-truth part g.
   auto errorTo = [&](const Pose& cameraFromModel, std::size_t g) {
-    return cli::evaluation::mssd(frame->worldFromCamera * cameraFromModel, truth[g].pose,
+    return studies::evaluation::mssd(frame->worldFromCamera * cameraFromModel, truth[g].pose,
                                  dataset->model);
   };
   auto nearest = [&](const Pose& cameraFromModel, double& mssd, double& visible) {

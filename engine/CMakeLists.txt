@@ -134,3 +134,6 @@ endif()
 
 # pdk_io: clouds, images, recorded frames and datasets (PCL and OpenCV kept private there).
 add_subdirectory(io)
+# pdk_studies: datasets, evaluation, sweeps and the reach study, shared by the CLI, the Python
+# module and the GUIs.
+add_subdirectory(studies)

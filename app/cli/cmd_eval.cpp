@@ -2,16 +2,16 @@
 // runs a localization plugin over a BOP-layout dataset (as `pdk dataset` writes it) and prints
 // the paper's Table 3 per frame (detectable parts, TP, FP, FN, precision, recall, time) and
 // totals. A pose is correct when its MSSD is below 0.2 x the part diameter, over the part's
-// symmetries (app/cli/evaluation/evaluation.hpp).
+// symmetries (engine/studies/evaluation.hpp, which runs the evaluation).
 
 #include <iostream>
+#include <optional>
 
 #include "app/cli/cli_common.hpp"
-#include "app/cli/evaluation/evaluation.hpp"
-#include "app/cli/evaluation/localizer_factory.hpp"
 #include "app/cli/progress.hpp"
-#include "engine/archive/archive.hpp"
 #include "engine/io/atomic_file.hpp"
+#include "engine/studies/evaluation_run.hpp"
+#include "engine/studies/localizer_factory.hpp"
 
 namespace pdk::cli {
 
@@ -31,51 +31,28 @@ struct EvalCommandOptions {
 };
 
 void runEval(const EvalCommandOptions& o, const CommonOptions& common) {
-  if (o.archive.empty() && o.plugin.empty())
-    throw CommandError{{ErrorCode::InvalidInput,
-                        "give --archive (its cell and localization) or --plugin NAME"}};
-  auto dataset = orThrow(evaluation::openBopDataset(o.dataset, o.split));
-  auto registry = loadPlugins(common);
-
-  std::optional<archive::LoadedArchive> loaded;
-  cell::Cell cell;
-  ServiceContext context;
-  std::string plugin = o.plugin;
-  nlohmann::json params = orThrow(evaluation::parseParams(o.params));
-  if (!o.archive.empty()) {
-    loaded = orThrow(archive::openArchive(o.archive));
-    cell = loaded->cell;
-    context.dataDir = loaded->dataDir;
-    const auto it = loaded->pipeline.services.find(ServiceType::Localization);
-    if (plugin.empty()) {
-      if (it == loaded->pipeline.services.end())
-        throw CommandError{{ErrorCode::InvalidInput,
-                            "the archive's pipeline has no localization service: pass --plugin"}};
-      plugin = it->second.plugin;
-      if (o.params.empty()) params = it->second.params;
-    }
-  } else {
-    cell = evaluation::datasetCell(dataset);
-    context.dataDir = dataset.dir;
-  }
-  context.cell = &cell;
-  context.log = [&common](LogLevel level, const std::string& line) {
-    if (!common.quiet && level >= LogLevel::Warning) std::cerr << "pdk: " << line << "\n";
+  namespace evaluation = studies::evaluation;
+  evaluation::EvalRequest request;
+  request.dataset = o.dataset;
+  request.split = o.split;
+  request.archive = o.archive;
+  request.plugin = o.plugin;
+  if (!o.params.empty()) request.params = orThrow(evaluation::parseParams(o.params));
+  request.options.minVisibleFraction = o.minVisible;
+  request.options.mssdFactor = o.mssdFactor;
+  request.options.maxFrames = o.frames;
+  std::optional<Progress> progress;
+  request.options.progress = [&](std::size_t done, std::size_t total) {
+    if (!progress) progress.emplace("frames", total, !common.quiet);
+    progress->update(done);
   };
-  auto localizer = orThrow(evaluation::createLocalizer(*registry, plugin, params, context));
-
-  evaluation::EvalOptions options;
-  options.minVisibleFraction = o.minVisible;
-  options.mssdFactor = o.mssdFactor;
-  options.maxFrames = o.frames;
-  const std::size_t total =
-      o.frames > 0 ? std::min(o.frames, dataset.images.size()) : dataset.images.size();
-  Progress progress("frames", total, !common.quiet);
-  options.progress = [&progress](std::size_t done, std::size_t) { progress.update(done); };
+  auto registry = loadPlugins(common);
   std::stop_source stop;
-  auto report = evaluation::evaluate(*localizer, dataset, options, stop.get_token(), plugin);
-  progress.finish();
-  localizer->disconnect();
+  auto report = evaluation::runEvaluation(
+      *registry, request, stop.get_token(), [&common](LogLevel level, const std::string& line) {
+        if (!common.quiet && level >= LogLevel::Warning) std::cerr << "pdk: " << line << "\n";
+      });
+  if (progress) progress->finish();
   const auto r = orThrow(std::move(report));
   std::cout << evaluation::reportTable(r);
   if (!o.csv.empty()) orThrow(io::writeTextAtomic(o.csv, evaluation::reportCsv(r)));
@@ -84,7 +61,6 @@ void runEval(const EvalCommandOptions& o, const CommonOptions& common) {
 }
 
 }  // namespace
-
 void addEvalCommand(CLI::App& app, CommonOptions& common) {
   auto* cmd = app.add_subcommand(
       "eval", "Evaluate a localization plugin on a BOP dataset: TP, FP, FN, precision, recall, "

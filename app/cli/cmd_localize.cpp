@@ -12,7 +12,7 @@
 #include <iostream>
 
 #include "app/cli/cli_common.hpp"
-#include "app/cli/evaluation/localizer_factory.hpp"
+#include "engine/studies/localizer_factory.hpp"
 #include "engine/cell/cell.hpp"
 #include "engine/io/cloud_io.hpp"
 #include "engine/io/frame_json.hpp"
@@ -188,14 +188,14 @@ void localize(const LocalizeOptions& o, const CommonOptions& common) {
     if (!common.quiet && level >= LogLevel::Warning) std::cerr << "pdk: " << line << "\n";
   };
   auto registry = loadPlugins(common);
-  auto params = orThrow(evaluation::parseParams(o.params));
+  auto params = orThrow(studies::evaluation::parseParams(o.params));
   if (!candidates.singleView) {
     if (params.contains("viewpoint") && params["viewpoint"] != "none")
       throw CommandError{{ErrorCode::InvalidParameter,
                           "--viewpoint none contradicts the viewpoint parameter in --params"}};
     params["viewpoint"] = "none";
   }
-  auto localizer = orThrow(evaluation::createLocalizer(*registry, o.plugin, params, context));
+  auto localizer = orThrow(studies::evaluation::createLocalizer(*registry, o.plugin, params, context));
   // Every candidate frame (two where the viewpoint was estimated: one per side of the view axis);
   // the one whose best pose the scene supports more wins.
   std::vector<Attempt> attempts;

@@ -1,19 +1,18 @@
 // `pdk reach ARCHIVE`: the reachability study (the paper's use case 3). Grasp poses sampled in
 // the bin are planned home -> pick -> drop for several cell variants; prints the success table,
-// writes a box plot of the planning times (PNG) and every sample (CSV).
+// writes a box plot of the planning times (PNG) and every sample (CSV)
+// (engine/studies/reach_study.hpp runs the study).
 
-#include <fstream>
 #include <iostream>
 #include <numbers>
 
 #include "app/cli/cli_common.hpp"
 #include "app/cli/progress.hpp"
-#include "app/cli/reach/box_plot.hpp"
-#include "app/cli/reach/reach_study.hpp"
 #include "engine/archive/archive.hpp"
 #include "engine/core/text.hpp"
 #include "engine/io/atomic_file.hpp"
-#include "engine/params/schema.hpp"
+#include "engine/studies/box_plot.hpp"
+#include "engine/studies/reach_request.hpp"
 
 namespace pdk::cli {
 
@@ -47,57 +46,17 @@ nlohmann::json parseJson(const std::string& text, const std::string& what) {
 }
 
 void runReach(const ReachOptions& o, const CommonOptions& common) {
+  namespace reach = studies::reach;
   auto registry = loadPlugins(common);
   auto loaded = orThrow(archive::openArchive(o.archive));
-
-  // The planner: by name from the registry, parameters from the pipeline when it is its planner.
-  std::string plannerName = o.planner;
-  nlohmann::json plannerParams = nlohmann::json::object();
-  const auto binding = loaded.pipeline.services.find(ServiceType::PathPlanning);
-  if (plannerName.empty()) {
-    if (binding == loaded.pipeline.services.end())
-      throw CommandError{
-          {ErrorCode::InvalidInput, "the pipeline has no path planner; name one with --planner"}};
-    plannerName = binding->second.plugin;
-  }
-  if (binding != loaded.pipeline.services.end() && binding->second.plugin == plannerName)
-    plannerParams = binding->second.params;
+  std::optional<nlohmann::json> plannerParams;
   if (!o.plannerParams.empty()) plannerParams = parseJson(o.plannerParams, "--planner-params");
-  const auto* impl = registry->find(ServiceType::PathPlanning, plannerName);
-  if (!impl) {
-    std::string known;
-    for (const auto* i : registry->implementations(ServiceType::PathPlanning))
-      known += (known.empty() ? "" : ", ") + i->name;
-    throw CommandError{
-        {ErrorCode::NotFound, "no path planner named '" + plannerName +
-                                  "'; loaded planners: " + (known.empty() ? "none" : known)}};
-  }
-  if (auto issues = params::validate(impl->schema, plannerParams, "planner"); !issues.empty())
-    throw CommandError{{ErrorCode::InvalidParameter, params::describe(issues)}};
-  const auto params = params::withDefaults(impl->schema, plannerParams);
-  reach::PlannerFactory factory =
-      [&](const ServiceContext& context) -> Result<std::shared_ptr<PathPlanning>> {
-    auto planner = createAs<PathPlanning>(*registry, plannerName);
-    if (!planner) return std::unexpected(planner.error());
-    if (auto status = (*planner)->configure(params, context); !status)
-      return fail(status.error().code,
-                  "configuring planner '" + plannerName + "' failed: " + status.error().message);
-    return *planner;
-  };
-
-  std::vector<reach::Scenario> scenarios;
-  if (o.scenarios.empty()) {
-    scenarios = reach::defaultScenarios(loaded.cell, o.toolAngleDeg * kDeg, o.ceilingHeight);
-  } else {
-    std::ifstream in(o.scenarios);
-    if (!in)
-      throw CommandError{{ErrorCode::NotFound, "cannot open the scenario file " + o.scenarios}};
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    auto parsed = reach::scenariosFromJson(parseJson(text, o.scenarios));
-    if (!parsed)
-      throw CommandError{{parsed.error().code, o.scenarios + ": " + parsed.error().message}};
-    scenarios = std::move(*parsed);
-  }
+  const auto planner =
+      orThrow(reach::choosePlanner(*registry, loaded.pipeline, o.planner, plannerParams));
+  const auto scenarios =
+      o.scenarios.empty()
+          ? reach::defaultScenarios(loaded.cell, o.toolAngleDeg * kDeg, o.ceilingHeight)
+          : orThrow(reach::readScenarios(o.scenarios));
 
   reach::StudyOptions study;
   study.samples = o.samples;
@@ -108,14 +67,14 @@ void runReach(const ReachOptions& o, const CommonOptions& common) {
   study.threads = o.threads;
   if (!common.quiet)
     std::cout << "reach study of cell '" << loaded.cell.name << "': " << o.samples
-              << " grasp poses x " << scenarios.size() << " variants, planner " << plannerName
+              << " grasp poses x " << scenarios.size() << " variants, planner " << planner.name
               << ", seed " << o.seed << ", " << o.threads << " threads\n";
   Progress progress("plans", o.samples * scenarios.size(), !common.quiet);
   auto result =
-      orThrow(reach::runStudy(loaded.cell, loaded.dataDir, scenarios, study, factory,
+      orThrow(reach::runStudy(loaded.cell, loaded.dataDir, scenarios, study, planner.factory,
                               [&](std::size_t done, std::size_t) { progress.update(done); }));
   progress.finish();
-  result.planner = plannerName;
+  result.planner = planner.name;
 
   std::cout << reach::formatTable(result);
   if (!common.quiet)
@@ -133,7 +92,7 @@ void runReach(const ReachOptions& o, const CommonOptions& common) {
       series.push_back(std::move(b));
     }
     orThrow(reach::writeBoxPlot(
-        o.plot, series, "Planning time of successful home-pick-drop plans (" + plannerName + ")",
+        o.plot, series, "Planning time of successful home-pick-drop plans (" + planner.name + ")",
         "planning time [ms]"));
     if (!common.quiet) std::cout << "plot: " << o.plot << "\n";
   }

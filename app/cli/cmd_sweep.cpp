@@ -1,23 +1,17 @@
 // `pdk sweep --dataset DIR --plugin NAME --param KEY --from A --to B --step S [--params JSON]
 //  [--archive A] --csv F [--plot F.png]`: the paper's use case 4. Runs a localization plugin over
 // a BOP dataset once per value of one parameter and writes detection rate (recall), precision
-// and time per frame for each value as CSV, and as a PNG chart.
+// and time per frame for each value as CSV, and as a PNG chart (engine/studies/sweep.hpp).
 
-#include <algorithm>
 #include <iostream>
 #include <optional>
 
 #include "app/cli/cli_common.hpp"
-#include "app/cli/evaluation/bop_dataset.hpp"
-#include "app/cli/evaluation/evaluation.hpp"
-#include "app/cli/evaluation/localizer_factory.hpp"
-#include "app/cli/sweep_plot.hpp"
-#include "app/cli/sweep_table.hpp"
-#include "engine/archive/archive.hpp"
 #include "engine/core/text.hpp"
 #include "engine/io/atomic_file.hpp"
-#include "engine/params/schema.hpp"
-#include "engine/services/localization.hpp"
+#include "engine/studies/localizer_factory.hpp"
+#include "engine/studies/sweep.hpp"
+#include "engine/studies/sweep_plot.hpp"
 
 namespace pdk::cli {
 
@@ -37,109 +31,47 @@ struct SweepOptions {
   double minVisible = 0.5;
 };
 
-/// One evaluation of the plugin with `params` (the swept one at `value`).
-SweepRow runOnce(const plugin::Registry& registry, const SweepOptions& o,
-                 const evaluation::BopDataset& dataset, const ServiceContext& context,
-                 const nlohmann::json& params, double value) {
-  auto created = evaluation::createLocalizer(registry, o.plugin, params, context);
-  if (!created)
-    throw CommandError{{created.error().code, formatText("at %s = %g: ", o.param.c_str(), value) +
-                                                  created.error().message}};
-  Localization& localizer = **created;
-  std::stop_source stop;
-  evaluation::EvalOptions eval;
-  eval.mssdFactor = o.mssdFactor;
-  eval.minVisibleFraction = o.minVisible;
-  eval.maxFrames = o.maxFrames;
-  auto report = evaluation::evaluate(localizer, dataset, eval, stop.get_token(), o.plugin);
-  localizer.disconnect();
-  const auto r = orThrow(std::move(report));
-  SweepRow row;
-  row.value = value;
-  row.frames = static_cast<int>(r.frames.size());
-  row.detectable = r.detectable();
-  row.tp = r.tp();
-  row.fp = r.fp();
-  row.fn = r.fn();
-  row.recall = r.recall();
-  row.precision = r.precision();
-  row.meanSeconds = r.meanSeconds();
-  row.medianSeconds = r.medianSeconds();
-  return row;
-}
-
 void sweep(const SweepOptions& o, const CommonOptions& common) {
-  const auto values = orThrow(sweepValues(o.from, o.to, o.step));
+  studies::SweepRequest request;
+  request.dataset = o.dataset;
+  request.plugin = o.plugin;
+  request.param = o.param;
+  request.from = o.from;
+  request.to = o.to;
+  request.step = o.step;
+  request.params = orThrow(studies::evaluation::parseParams(o.params));
+  if (o.archive) request.archive = *o.archive;
+  request.options.mssdFactor = o.mssdFactor;
+  request.options.minVisibleFraction = o.minVisible;
+  request.options.maxFrames = o.maxFrames;
+
   auto registry = loadPlugins(common);
-  const auto* impl = registry->find(ServiceType::Localization, o.plugin);
-  if (!impl) {
-    std::string names;
-    for (const auto* i : registry->implementations(ServiceType::Localization))
-      names += (names.empty() ? "" : ", ") + i->name;
-    throw CommandError{{ErrorCode::NotFound, "no localization plugin '" + o.plugin +
-                                                 "' is loaded (loaded: " +
-                                                 (names.empty() ? "none" : names) + ")"}};
-  }
-  const auto descriptor = std::find_if(impl->schema.begin(), impl->schema.end(),
-                                       [&](const auto& d) { return d.key == o.param; });
-  if (descriptor == impl->schema.end()) {
-    std::string keys;
-    for (const auto& d : impl->schema)
-      if (d.type == params::Type::Int || d.type == params::Type::Double)
-        keys += (keys.empty() ? "" : ", ") + d.key;
-    throw CommandError{{ErrorCode::InvalidParameter,
-                        o.plugin + " has no parameter '" + o.param + "' (numeric ones: " + keys + ")"}};
-  }
-  const nlohmann::json base = orThrow(evaluation::parseParams(o.params));
-  if (base.contains(o.param))
-    throw CommandError{{ErrorCode::InvalidParameter,
-                        "--params sets '" + o.param + "', the swept parameter; leave it out"}};
-
-  const auto dataset = orThrow(evaluation::openBopDataset(o.dataset));
-  // The cell: the archive's (bin for the region of interest, part) or the dataset's model alone.
-  std::optional<archive::LoadedArchive> loaded;
-  cell::Cell cell;
-  ServiceContext context;
-  if (o.archive) {
-    loaded = orThrow(archive::openArchive(*o.archive));
-    cell = loaded->cell;
-    context.dataDir = loaded->dataDir;
-  } else {
-    cell = evaluation::datasetCell(dataset);
-    context.dataDir = dataset.dir;
-  }
-  context.cell = &cell;
-  context.log = [](LogLevel level, const std::string& line) {
-    if (level >= LogLevel::Warning) std::cerr << "pdk: " << line << "\n";
-  };
-
-  std::vector<SweepRow> rows;
-  for (const double value : values) {
-    nlohmann::json params = base;
-    params[o.param] = orThrow(sweepParamValue(*descriptor, value));
-    rows.push_back(runOnce(*registry, o, dataset, context, params, value));
-    const auto& r = rows.back();
+  std::stop_source stop;
+  const auto onRow = [&](const studies::SweepRow& r) {
     if (!common.quiet)
       std::cerr << formatText("%s = %g: recall %.1f %% (%d/%d), precision %.1f %% (%d FP), "
                               "mean %.3f s, median %.3f s per frame\n",
-                              o.param.c_str(), value, 100 * r.recall, r.tp, r.detectable,
+                              o.param.c_str(), r.value, 100 * r.recall, r.tp, r.detectable,
                               100 * r.precision, r.fp, r.meanSeconds, r.medianSeconds);
-  }
-  orThrow(io::writeTextAtomic(o.csv, sweepCsv(o.param, rows)));
+  };
+  const auto result = orThrow(studies::runSweep(
+      *registry, request, stop.get_token(), onRow, [](LogLevel level, const std::string& line) {
+        if (level >= LogLevel::Warning) std::cerr << "pdk: " << line << "\n";
+      }));
+  orThrow(io::writeTextAtomic(o.csv, studies::sweepCsv(o.param, result.rows)));
   if (o.plot) {
-    SweepPlotLabels labels;
+    studies::SweepPlotLabels labels;
     labels.title = o.plugin + " on " + std::filesystem::path(o.dataset).filename().string() +
-                   formatText(" (%d frames)", rows.front().frames);
-    labels.xLabel = o.param + (descriptor->unit.empty() ? "" : " (" + descriptor->unit + ")");
-    orThrow(writeSweepPlot(*o.plot, rows, labels));
+                   formatText(" (%d frames)", result.frames());
+    labels.xLabel = o.param + (result.unit.empty() ? "" : " (" + result.unit + ")");
+    orThrow(studies::writeSweepPlot(*o.plot, result.rows, labels));
   }
   if (!common.quiet)
-    std::cout << "wrote " << rows.size() << " values to " << o.csv
+    std::cout << "wrote " << result.rows.size() << " values to " << o.csv
               << (o.plot ? " and " + *o.plot : std::string()) << "\n";
 }
 
 }  // namespace
-
 void addSweepCommand(CLI::App& app, CommonOptions& common) {
   auto* cmd = app.add_subcommand(
       "sweep", "Evaluate a localization plugin over a BOP dataset for each value of a parameter");

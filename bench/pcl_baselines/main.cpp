@@ -11,8 +11,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "app/cli/evaluation/bop_dataset.hpp"
-#include "app/cli/evaluation/evaluation.hpp"
+#include "engine/io/bop_reader.hpp"
+#include "engine/studies/evaluation.hpp"
 #include "bench/pcl_baselines/pcl_pipelines.hpp"
 #include "bench/demo_cell.hpp"
 #include "engine/core/heap.hpp"
@@ -26,12 +26,12 @@ int main(int argc, char** argv) {
     std::cerr << "usage: bench_pcl_baselines DATASET [FRAMES] [ppf,shot,fpfh]\n";
     return 2;
   }
-  auto dataset = cli::evaluation::openBopDataset(argv[1]);
+  auto dataset = io::openBopDataset(argv[1]);
   if (!dataset) {
     std::cerr << dataset.error().describe() << "\n";
     return 1;
   }
-  cli::evaluation::EvalOptions options;
+  studies::evaluation::EvalOptions options;
   if (argc > 2) options.maxFrames = std::stoul(argv[2]);
   const std::string methods = argc > 3 ? argv[3] : "ppf,shot,fpfh";
   cell::Cell cell = bench::demoCellWithPartOf(*dataset);
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
       std::cerr << s.error().describe() << "\n";
       return 1;
     }
-    auto report = cli::evaluation::evaluate(*localizer, *dataset, options, {}, name);
+    auto report = studies::evaluation::evaluate(*localizer, *dataset, options, {}, name);
     if (!report) {
       std::cerr << report.error().describe() << "\n";
       return 1;

@@ -1,6 +1,6 @@
 # pdk_io: point clouds (PCD, PLY), images (PNG, float TIFF), recorded frames, run recordings and
-# BOP datasets. A separate library so that the engine itself carries no PCL or OpenCV; both stay
-# private here and never appear in its headers.
+# BOP datasets (written and read back). A separate library so that the engine itself carries no
+# PCL or OpenCV; both stay private here and never appear in its headers.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PCL_IO REQUIRED IMPORTED_TARGET pcl_io pcl_common)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
@@ -16,6 +16,7 @@ add_library(pdk_io SHARED
   frame_recorder.cpp
   run_recorder.cpp
   bop_writer.cpp
+  bop_reader.cpp
   mesh_export.cpp
 )
 add_library(PickingDK::io ALIAS pdk_io)

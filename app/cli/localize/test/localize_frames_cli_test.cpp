@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "app/cli/evaluation/bop_dataset.hpp"
+#include "engine/io/bop_reader.hpp"
 #include "engine/cell/cell_json.hpp"
 #include "engine/core/pose.hpp"
 #include "engine/io/cloud_io.hpp"
@@ -159,9 +159,9 @@ Pose axes(std::array<double, 9> rows) {
 class LocalizeFrames : public ::testing::TestWithParam<int> {};
 
 TEST_P(LocalizeFrames, EveryReExpressedCopyGivesTheOriginalPose) {
-  const auto ds = pdk::cli::evaluation::openBopDataset(dataset());
+  const auto ds = pdk::io::openBopDataset(dataset());
   ASSERT_TRUE(ds.has_value()) << ds.error().describe();
-  const auto frame = pdk::cli::evaluation::loadBopFrame(*ds, static_cast<std::size_t>(GetParam()));
+  const auto frame = pdk::io::loadBopFrame(*ds, static_cast<std::size_t>(GetParam()));
   ASSERT_TRUE(frame.has_value());
   ASSERT_TRUE(frame->groundTruth && frame->groundTruth->objects.size() == 1);
   const Pose truth = frame->worldFromCamera.inverse() * frame->groundTruth->objects[0].pose;
@@ -228,9 +228,9 @@ TEST_P(LocalizeFrames, EveryReExpressedCopyGivesTheOriginalPose) {
 INSTANTIATE_TEST_SUITE_P(SinglePartFrames, LocalizeFrames, ::testing::Values(0, 1));
 
 TEST(LocalizeUnits, AWrongUnitIsRefusedWithTheFlagThatFixesIt) {
-  const auto ds = pdk::cli::evaluation::openBopDataset(dataset());
+  const auto ds = pdk::io::openBopDataset(dataset());
   ASSERT_TRUE(ds.has_value());
-  const auto frame = pdk::cli::evaluation::loadBopFrame(*ds, 0);
+  const auto frame = pdk::io::loadBopFrame(*ds, 0);
   ASSERT_TRUE(frame.has_value());
   const fs::path metres = dataset() / "units_m.pcd", millimetres = dataset() / "units_mm.pcd";
   ASSERT_TRUE(pdk::io::writeCloud(metres, binRegion(*frame), {}));
@@ -256,9 +256,9 @@ TEST(LocalizeUnits, AWrongUnitIsRefusedWithTheFlagThatFixesIt) {
 }
 
 TEST(LocalizeExplanation, AnEmptyAnswerSaysWhyOnStderrAndInTheJson) {
-  const auto ds = pdk::cli::evaluation::openBopDataset(dataset());
+  const auto ds = pdk::io::openBopDataset(dataset());
   ASSERT_TRUE(ds.has_value());
-  const auto frame = pdk::cli::evaluation::loadBopFrame(*ds, 0);
+  const auto frame = pdk::io::loadBopFrame(*ds, 0);
   ASSERT_TRUE(frame.has_value());
   const fs::path scene = dataset() / "explain.pcd";
   ASSERT_TRUE(pdk::io::writeCloud(scene, binRegion(*frame), {}));
