@@ -147,6 +147,13 @@ struct AravisCamera::Impl {
     streamingFormat.clear();
   }
 
+  Status outOfBounds(const std::string& feature, const std::string& value,
+                     const std::string& bounds) {
+    return fail(ErrorCode::InvalidParameter, label() + " cannot take " + feature + " = " + value +
+                                                 ": it accepts " + bounds +
+                                                 "; choose a value within them");
+  }
+
   Status refused(const std::string& feature, const std::string& value, GError*& error,
                  const std::string& bounds = "") {
     const std::string reason = take(error);
@@ -182,6 +189,8 @@ Result<std::unique_ptr<AravisCamera>> AravisCamera::open(const std::string& id) 
                     "; check that it is powered and reachable, and that no other program "
                     "(a viewer, another pipeline) controls it: a GigE Vision camera takes one "
                     "controller at a time");
+  // Aravis then refuses a value outside a feature's bounds instead of writing it.
+  arv_camera_set_range_check_policy(camera, ARV_RANGE_CHECK_POLICY_ENABLE);
   auto impl = std::make_unique<Impl>();
   impl->camera = camera;
   impl->device = arv_camera_get_device(camera);
@@ -194,6 +203,9 @@ Result<std::unique_ptr<AravisCamera>> AravisCamera::open(const std::string& id) 
   impl->info.serial = text(arv_camera_get_device_serial_number(camera, &error));
   g_clear_error(&error);
   impl->info.address = addressOf(impl->device);
+  // The id discovery gives a GigE Vision camera; DeviceID alone is often just the serial.
+  if (!impl->info.vendor.empty() && !impl->info.model.empty() && !impl->info.serial.empty())
+    impl->info.id = impl->info.vendor + "-" + impl->info.model + "-" + impl->info.serial;
   impl->info.protocol = arv_camera_is_gv_device(camera)   ? "GigEVision"
                         : arv_camera_is_uv_device(camera) ? "USB3Vision"
                                                           : "";
@@ -233,6 +245,9 @@ Status AravisCamera::apply(const GenICamSettings& settings) {
   if (settings.exposureUs) {
     double lo = 0, hi = 0;
     arv_camera_get_exposure_time_bounds(d.camera, &lo, &hi, nullptr);
+    if (hi > lo && (*settings.exposureUs < lo || *settings.exposureUs > hi))
+      return d.outOfBounds("ExposureTime", number(*settings.exposureUs) + " us",
+                           number(lo) + " to " + number(hi) + " us");
     arv_camera_set_exposure_time(d.camera, *settings.exposureUs, &error);
     if (error) return d.refused("ExposureTime", number(*settings.exposureUs) + " us", error,
                                 number(lo) + " to " + number(hi) + " us");
@@ -240,6 +255,9 @@ Status AravisCamera::apply(const GenICamSettings& settings) {
   if (settings.gainDb) {
     double lo = 0, hi = 0;
     arv_camera_get_gain_bounds(d.camera, &lo, &hi, nullptr);
+    if (hi > lo && (*settings.gainDb < lo || *settings.gainDb > hi))
+      return d.outOfBounds("Gain", number(*settings.gainDb) + " dB",
+                           number(lo) + " to " + number(hi) + " dB");
     arv_camera_set_gain(d.camera, *settings.gainDb, &error);
     if (error) return d.refused("Gain", number(*settings.gainDb) + " dB", error,
                                 number(lo) + " to " + number(hi) + " dB");

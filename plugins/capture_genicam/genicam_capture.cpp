@@ -56,7 +56,12 @@ Result<std::unique_ptr<AravisCamera>> openCamera(const CameraSelector& selector)
 
 /// What the device thread alone touches (the camera), and counters both sides read.
 struct GenICamCapture::DeviceSide {
+  explicit DeviceSide(DeviceThread& closer) : closer(closer) {}
+
   std::unique_ptr<AravisCamera> camera;
+  /// Closes cameras that may not answer: Aravis then spends seconds on GVCP retries to stop
+  /// acquisition and give up control, which must not hold up the next capture's reconnect.
+  DeviceThread& closer;
 
   mutable std::mutex mutex;  // guards what follows
   std::string label;
@@ -76,11 +81,18 @@ struct GenICamCapture::DeviceSide {
     return {};
   }
 
-  /// Closes the camera, keeping its counters (device thread).
-  void close() {
+  /// Closes the camera, keeping its counters (device thread); one that may not answer is
+  /// closed on the closer thread.
+  void close(bool answering = true) {
     if (!camera) return;
     const auto last = camera->statistics();
-    camera.reset();
+    if (answering) {
+      camera.reset();
+    } else {
+      closer.post([gone = std::shared_ptr<AravisCamera>(std::move(camera))]() mutable {
+        gone.reset();
+      });
+    }
     std::lock_guard lock(mutex);
     closed.resentPackets += last.resentPackets;
     closed.missingPackets += last.missingPackets;
@@ -102,11 +114,14 @@ struct GenICamCapture::DeviceSide {
 };
 
 GenICamCapture::GenICamCapture()
-    : device_(std::make_shared<DeviceSide>()), thread_(std::make_unique<DeviceThread>()) {}
+    : closer_(std::make_unique<DeviceThread>()),
+      device_(std::make_shared<DeviceSide>(*closer_)),
+      thread_(std::make_unique<DeviceThread>()) {}
 
 GenICamCapture::~GenICamCapture() {
   thread_->post([device = device_] { device->close(); });
   thread_.reset();
+  closer_.reset();
 }
 
 params::Schema GenICamCapture::schema() { return genicamSchema(); }
@@ -173,9 +188,13 @@ Result<Frame> GenICamCapture::capture(bool depth, std::stop_token stop) {
   if (stop.stop_requested()) return fail(ErrorCode::Aborted, kName + ": capture cancelled");
   const GenICamSettings settings = settings_;
   const auto cellIntrinsics = cellIntrinsics_;
-  const auto deadline = after(settings.frameTimeoutSeconds);
-  const std::string label = device_->currentLabel();
+  // The device thread works to a slightly earlier deadline than the caller waits for, so its
+  // own time-out, which knows why (lost packets), arrives within frame_timeout.
   const auto started = Clock::now();
+  const auto deadline = after(settings.frameTimeoutSeconds);
+  const auto deviceDeadline = after(0.9 * settings.frameTimeoutSeconds);
+  const std::string label = device_->currentLabel();
+  const auto before = statistics();
 
   const std::string timeout =
       kName + ": " + (label.empty() ? std::string("the camera") : "camera " + label) +
@@ -184,7 +203,7 @@ Result<Frame> GenICamCapture::capture(bool depth, std::stop_token stop) {
       (settings.trigger == Trigger::Software ? "takes software triggers"
                                              : "streaming (free_run)") +
       ", that no other program holds it, or raise frame_timeout for long exposures";
-  auto body = [device = device_, settings, cellIntrinsics, depth, deadline,
+  auto body = [device = device_, settings, cellIntrinsics, depth, deadline = deviceDeadline,
                timeout](std::stop_token givenUp) -> Result<Frame> {
     if (!device->camera || device->camera->controlLost()) {
       const std::string before = device->currentLabel();
@@ -199,7 +218,7 @@ Result<Frame> GenICamCapture::capture(bool depth, std::stop_token stop) {
     AravisCamera& camera = *device->camera;
     const std::string format = depth ? settings.pixelFormat3d : settings.pixelFormat2d;
     if (auto status = camera.stream(format); !status) {
-      if (status.error().code != ErrorCode::Unsupported) device->close();
+      if (status.error().code != ErrorCode::Unsupported) device->close(/*answering=*/false);
       return std::unexpected(status.error());
     }
     const auto incompleteBefore = camera.statistics().incompleteFrames;
@@ -212,7 +231,7 @@ Result<Frame> GenICamCapture::capture(bool depth, std::stop_token stop) {
       // open it afresh at the next capture.
       const auto lost = camera.statistics();
       const std::string lostLabel = camera.info().describe();
-      device->close();  // `camera` is gone from here on
+      device->close(/*answering=*/false);  // `camera` is gone from here on
       if (code == ErrorCode::Timeout && lost.incompleteFrames > incompleteBefore)
         return fail(ErrorCode::Timeout,
                     kName + ": camera " + lostLabel + " sent " +
@@ -264,7 +283,6 @@ Result<Frame> GenICamCapture::capture(bool depth, std::stop_token stop) {
   frame->acquisitionSeconds = std::chrono::duration<double>(finished - started).count();
   frame->worldFromCamera = worldFromCamera_;
   frame->source = kName;
-  const auto before = statistics();
   {
     std::lock_guard counters(device_->mutex);
     ++device_->counters.frames;

@@ -68,8 +68,9 @@ class GenICamCapture final : public Capture3D, public Capture2D {
   std::function<void(LogLevel, const std::string&)> log_;
   std::uint64_t sequence_ = 0;
   std::chrono::steady_clock::time_point epoch_;
+  std::unique_ptr<DeviceThread> closer_;  // closes cameras that may not answer
   std::shared_ptr<DeviceSide> device_;
-  // Declared last, so it is joined first: calls still running use device_.
+  // Declared last, so it is joined first: calls still running use device_ and closer_.
   std::unique_ptr<DeviceThread> thread_;
 };
 

@@ -1,0 +1,108 @@
+#pragma once
+// Aravis's fake GigE Vision camera (arv-fake-gv-camera-0.8 of aravis-tools) as a test device:
+// started on 127.0.0.1 with a serial and a packet loss ratio, waited for until discovery finds
+// it, paused, resumed, killed and restarted. Only one can listen on 127.0.0.1 at a time, so
+// the tests that use it hold one ctest resource lock.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "plugins/capture_genicam/aravis_camera.hpp"
+
+extern char** environ;
+
+namespace pdk::capture_genicam::test {
+
+class FakeCamera {
+ public:
+  explicit FakeCamera(std::string serial) : serial_(std::move(serial)) {}
+  ~FakeCamera() { kill(); }
+  FakeCamera(const FakeCamera&) = delete;
+  FakeCamera& operator=(const FakeCamera&) = delete;
+
+  const std::string& serial() const { return serial_; }
+  static const char* address() { return "127.0.0.1"; }
+
+  /// Starts the camera, dropping `lossPerThousand` of every 1000 stream packets, and waits until
+  /// discovery finds it; a test failure (and false) when it does not within 10 s.
+  bool start(int lossPerThousand = 0) {
+    kill();
+    lossPerThousand_ = lossPerThousand;
+    const std::string program = PDK_ARV_FAKE_GV_CAMERA;
+    if (program.empty() || program.find("NOTFOUND") != std::string::npos) {
+      ADD_FAILURE() << "arv-fake-gv-camera-0.8 was not found when the tests were configured; "
+                       "install aravis-tools (scripts/install-deps.sh) and configure again";
+      return false;
+    }
+    std::vector<std::string> args{program, "-i", address(), "-s", serial_};
+    if (lossPerThousand > 0) {
+      args.push_back("-r");
+      args.push_back(std::to_string(lossPerThousand));
+    }
+    std::vector<char*> argv;
+    for (auto& arg : args) argv.push_back(arg.data());
+    argv.push_back(nullptr);
+    // Its console output is of no use to the tests.
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    const int error = posix_spawn(&pid_, program.c_str(), &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (error != 0) {
+      pid_ = -1;
+      ADD_FAILURE() << "cannot start " << program << ": " << std::strerror(error);
+      return false;
+    }
+    const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (std::chrono::steady_clock::now() < giveUp) {
+      for (const auto& device : discoverCameras())
+        if (device.serial == serial_) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    ADD_FAILURE() << "the fake camera " << serial_ << " did not answer discovery within 10 s";
+    return false;
+  }
+
+  /// Puts the camera back to running without packet loss, after a test paused, killed or
+  /// degraded it.
+  void restoreNormal() {
+    resume();
+    if (pid_ <= 0 || lossPerThousand_ != 0) start(0);
+  }
+
+  /// Kills the camera at once (as a power cut would) and waits for it to end.
+  void kill() {
+    if (pid_ <= 0) return;
+    resume();
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
+
+  /// Freezes the camera: it answers nothing and streams nothing until resume().
+  void pause() {
+    if (pid_ > 0) ::kill(pid_, SIGSTOP);
+  }
+  void resume() {
+    if (pid_ > 0) ::kill(pid_, SIGCONT);
+  }
+
+ private:
+  std::string serial_;
+  pid_t pid_ = -1;
+  int lossPerThousand_ = 0;
+};
+
+}  // namespace pdk::capture_genicam::test
