@@ -1,12 +1,14 @@
 #pragma once
 // Aravis's fake GigE Vision camera (arv-fake-gv-camera-0.8 of aravis-tools) as a test device:
 // started on 127.0.0.1 with a serial and a packet loss ratio, waited for until discovery finds
-// it, paused, resumed, killed and restarted. Only one can listen on 127.0.0.1 at a time, so
-// the tests that use it hold one ctest resource lock.
+// it, paused, resumed, killed and restarted. Only one can listen on 127.0.0.1 at a time: the
+// tests that use it hold one ctest resource lock, and a lock file against test runs of other
+// build folders on the same machine.
 
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,6 +25,31 @@
 extern char** environ;
 
 namespace pdk::capture_genicam::test {
+
+/// Holds /tmp/pdk-arv-fake-gv-camera.lock while it lives: one fake camera on this machine.
+class MachineLock {
+ public:
+  /// Waits up to `patience` for the lock; `held()` says whether it came.
+  explicit MachineLock(std::chrono::seconds patience) {
+    fd_ = ::open("/tmp/pdk-arv-fake-gv-camera.lock", O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    const auto giveUp = std::chrono::steady_clock::now() + patience;
+    while (fd_ >= 0 && !held_) {
+      held_ = ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
+      if (held_ || std::chrono::steady_clock::now() > giveUp) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+  ~MachineLock() {
+    if (fd_ >= 0) ::close(fd_);  // releases the lock
+  }
+  MachineLock(const MachineLock&) = delete;
+  MachineLock& operator=(const MachineLock&) = delete;
+  bool held() const { return held_; }
+
+ private:
+  int fd_ = -1;
+  bool held_ = false;
+};
 
 class FakeCamera {
  public:

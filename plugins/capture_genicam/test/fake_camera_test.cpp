@@ -40,8 +40,19 @@ FakeCamera& fake() {
 
 class FakeCameraEnvironment : public ::testing::Environment {
  public:
-  void SetUp() override { ASSERT_TRUE(fake().start()); }
-  void TearDown() override { fake().kill(); }
+  void SetUp() override {
+    lock_ = std::make_unique<test::MachineLock>(std::chrono::seconds(30));
+    ASSERT_TRUE(lock_->held()) << "another test run on this machine has held the fake camera "
+                                  "for 30 s (/tmp/pdk-arv-fake-gv-camera.lock); run again";
+    ASSERT_TRUE(fake().start());
+  }
+  void TearDown() override {
+    fake().kill();
+    lock_.reset();
+  }
+
+ private:
+  std::unique_ptr<test::MachineLock> lock_;
 };
 
 [[maybe_unused]] ::testing::Environment* const environment =
