@@ -54,3 +54,10 @@ if(TARGET pdk_localization_ppf_core AND TARGET pdk_studies)
   target_include_directories(bench_pcl_baselines PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(bench_pcl_baselines PRIVATE PDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# GenICamCapture: frame rate and latency against a GigE Vision camera (a timed CLI).
+if(TARGET pdk_capture_genicam_core)
+  add_executable(genicam_bench genicam_bench.cpp)
+  target_link_libraries(genicam_bench PRIVATE pdk_capture_genicam_core)
+  target_compile_options(genicam_bench PRIVATE -Wall -Wextra)
+endif()
