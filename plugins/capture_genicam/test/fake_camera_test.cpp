@@ -7,7 +7,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <set>
 #include <thread>
 
 #include "engine/cell/cell.hpp"
@@ -176,9 +175,13 @@ TEST_F(FakeGigECamera, FeaturesSetFromTheSchemaReachTheCamera) {
 TEST_F(FakeGigECamera, FramesHaveTheRegionsSizeAndFollowEachOther) {
   for (const std::string format : {"Mono8", "Mono16"}) {
     for (const std::string trigger : {"software", "free_run"}) {
-      Camera camera(bySerial({{"pixel_format_2d", format}, {"trigger", trigger}}), 320, 240);
+      // The fake camera's ramp at exposure 10 ms and gain 0: (x + y + frame) % 255 in Mono8.
+      Camera camera(bySerial({{"pixel_format_2d", format},
+                              {"trigger", trigger},
+                              {"exposure_us", 10000.0},
+                              {"gain_db", 0.0}}),
+                    320, 240);
       ASSERT_TRUE(camera->connect({}));
-      std::set<std::uint8_t> values;
       std::uint64_t sequence = 0;
       for (int i = 0; i < 3; ++i) {
         auto frame = camera->capture2D({});
@@ -191,9 +194,15 @@ TEST_F(FakeGigECamera, FramesHaveTheRegionsSizeAndFollowEachOther) {
         EXPECT_EQ(frame->source, "GenICamCapture");
         EXPECT_GT(frame->sequence, sequence);
         sequence = frame->sequence;
-        values.insert(frame->gray.data.begin(), frame->gray.data.end());
+        if (format != "Mono8") continue;  // the fake camera draws its pattern in Mono8 only
+        std::size_t offRamp = 0;
+        for (std::size_t y = 0; y < 240; ++y)
+          for (std::size_t x = 0; x + 1 < 320; ++x)
+            if ((frame->gray.at<std::uint8_t>(x + 1, y) + 255 - frame->gray.at<std::uint8_t>(x, y)) %
+                    255 != 1)
+              ++offRamp;
+        EXPECT_EQ(offRamp, 0u) << "pixels in row order, rows tightly packed";
       }
-      EXPECT_GT(values.size(), 16u) << "the fake camera's test pattern, not a blank image";
       EXPECT_EQ(camera->statistics().frames, 3u);
     }
   }
