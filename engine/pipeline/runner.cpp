@@ -7,6 +7,7 @@
 #include "engine/core/text.hpp"
 #include "engine/perception/bin_floor.hpp"
 #include "engine/pipeline/validation.hpp"
+#include "engine/services/explanation.hpp"
 #include "engine/robot/urdf_loader.hpp"
 
 namespace pdk::pipeline {
@@ -110,6 +111,9 @@ void PipelineRunner::log(LogLevel level, const std::string& message) {
     return;
   }
   if (level == LogLevel::Warning) lastWarning_ = message;
+  if (auto explanation = parseExplanationLine(message); explanation && explanation->contains("summary"))
+    lastExplanation_ = message.substr(0, message.find(kExplanationMarker)) + ": " +
+                       explanation->value("summary", std::string());
   Event e;
   e.type = EventType::Log;
   e.message = (level == LogLevel::Warning ? "warning: " : level == LogLevel::Error ? "error: " : "") + message;
@@ -362,6 +366,7 @@ void PipelineRunner::flushDeferredLogs() {
 
 bool PipelineRunner::perceive(CycleContext& ctx) {
   setActivity(Activity::Capturing);
+  lastExplanation_.clear();  // the ahead localization's lines are flushed below
   Result<Frame> frame = fail(ErrorCode::Internal, "no capture");
   if (ahead_.valid()) {
     auto ahead = ahead_.get();
@@ -454,6 +459,8 @@ void PipelineRunner::classifyEmptyFrame(CycleContext& ctx) {
           ? "parts present but not recognised: the localizer found none, yet " + occupancy.describe()
           : "parts present or not, the frame cannot tell: " + occupancy.describe() +
                 " (check the camera's exposure and the camera and bin poses)";
+  // What the localizer says of its empty answer: which check rejected its best pose.
+  if (!lastExplanation_.empty()) ctx.report.message += "; " + lastExplanation_;
   log(LogLevel::Warning, ctx.report.message);
 }
 

@@ -163,6 +163,9 @@ class PipelineRunner {
   /// The last warning a service logged on the worker: the cause of an empty answer, which the
   /// cycle's one-line outcome then names.
   std::string lastWarning_;
+  /// "<Plugin>: <summary>" of the localizer's last explanation (engine/services/explanation.hpp)
+  /// on this cycle's frame, for the outcome of a frame where it found nothing.
+  std::string lastExplanation_;
   std::optional<PickTruth> truth_;  ///< judges picks where frames carry ground truth
   double clock_ = 0;
   bool loaded_ = false;

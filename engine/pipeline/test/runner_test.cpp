@@ -470,6 +470,20 @@ TEST_F(RunnerTest, StopPolicyFaultsAtTheFirstUnrecognisedFrame) {
   EXPECT_EQ(runner.runCycle().outcome, CycleOutcome::Faulted);
 }
 
+TEST_F(RunnerTest, AnUnrecognisedCycleNamesWhatTheLocalizerRejected) {
+  TestWorld::get().reset(1);
+  TestWorld::get().unrecognised = {0};
+  PipelineRunner runner(registry);
+  auto spec = makeSpec();
+  spec.unrecognised.action = UnrecognisedAction::CaptureAgain;
+  ASSERT_TRUE(runner.load(makeCell(), spec, "."));
+  const auto cycle = runner.runCycle();
+  EXPECT_EQ(cycle.outcome, CycleOutcome::PartsUnrecognised);
+  EXPECT_NE(cycle.message.find("TestLocalization: 1 part(s) left out: support below min_support"),
+            std::string::npos)
+      << cycle.message;
+}
+
 TEST_F(RunnerTest, AFrameThatShowsNothingOfTheBinIsNotAnEmptyBin) {
   TestWorld::get().reset(0);
   TestWorld::get().cameraBlind = true;

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "engine/params/schema.hpp"
+#include "engine/services/explanation.hpp"
 #include "engine/services/services.hpp"
 
 namespace pdk::pipeline::test {
@@ -117,19 +118,35 @@ class TestCapture : public Capture3D {
 class TestLocalization : public Localization {
  public:
   static params::Schema schema() { return {}; }
-  Status configure(const nlohmann::json&, const ServiceContext&) override { return {}; }
+  Status configure(const nlohmann::json&, const ServiceContext& context) override {
+    log_ = context.log;
+    return {};
+  }
   Result<std::vector<ObjectPose>> localize(const Frame& frame, std::stop_token) override {
     const auto& world = TestWorld::get();
     std::vector<ObjectPose> found;
     const int frameNumber = ++TestWorld::get().frames;
+    int missed = 0;
     for (auto o : frame.groundTruth->objects) {
       if (world.renumber) o.id += 100 * frameNumber;
-      if (world.unrecognised.contains(o.id)) continue;
+      if (world.unrecognised.contains(o.id)) {
+        ++missed;
+        continue;
+      }
       if (world.misplaced.contains(o.id)) o.pose.translation().x() += 0.1;
       found.push_back(o);
     }
+    // Explains itself the way real localizers do (engine/services/explanation.hpp).
+    if (log_)
+      log_(LogLevel::Debug,
+           explanationLine("TestLocalization",
+                           {{"summary", std::to_string(missed) +
+                                            " part(s) left out: support below min_support"}}));
     return found;
   }
+
+ private:
+  std::function<void(LogLevel, const std::string&)> log_;
 };
 
 class TestGrasping : public Grasping {
