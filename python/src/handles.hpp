@@ -1,0 +1,58 @@
+#pragma once
+// The C++ objects behind the module's Python classes that several of its files share.
+
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/archive/archive.hpp"
+#include "engine/robot/robot_model.hpp"
+#include "engine/services/service.hpp"
+#include "engine/sim/simulated_cell.hpp"
+
+namespace pdk::python {
+
+/// An opened archive: the unpacked cell and pipeline (editable), the file it came from, and the
+/// simulated cell its virtual services share.
+struct ArchiveHandle {
+  std::filesystem::path file;
+  archive::LoadedArchive loaded;
+  std::shared_ptr<sim::SimulatedCell> simulation = std::make_shared<sim::SimulatedCell>();
+};
+
+/// Log lines a service wrote, kept for Python to read (services log from any thread).
+class LogBuffer {
+ public:
+  void add(LogLevel level, const std::string& line) {
+    std::lock_guard lock(mutex_);
+    lines_.emplace_back(level, line);
+  }
+  std::vector<std::pair<LogLevel, std::string>> take() {
+    std::lock_guard lock(mutex_);
+    return std::exchange(lines_, {});
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::pair<LogLevel, std::string>> lines_;
+};
+
+/// A configured service created by name, with what its context points to kept alive.
+struct ServiceHandle {
+  ServiceType type = ServiceType::Capture3D;
+  std::string name;
+  std::shared_ptr<Service> service;
+  std::shared_ptr<const cell::Cell> cell;                 ///< ServiceContext::cell points here
+  std::shared_ptr<ArchiveHandle> archive;                 ///< keeps the data folder, or null
+  std::shared_ptr<const robot::RobotModel> robot;
+  std::shared_ptr<LogBuffer> log = std::make_shared<LogBuffer>();
+  bool connected = false;
+};
+
+/// Stable lower-case name of a log level ("debug", "info", "warning", "error").
+const char* levelName(LogLevel level);
+
+}  // namespace pdk::python

@@ -1,0 +1,16 @@
+// The pickingdk Python module: the engine's registry, services, frames, archives, runner and
+// studies in the Python process (docs/architecture.md, "Python module").
+
+#include "engine/version.hpp"
+#include "python/src/convert.hpp"
+
+PYBIND11_MODULE(pickingdk, m) {
+  m.doc() = "PickingDK from Python: plugins, services, frames as numpy arrays, archives, the "
+            "pipeline runner and the studies, in one process with the C++ engine.";
+  m.attr("__version__") = PDK_VERSION_STRING;
+  pdk::python::bindErrors(m);
+  pdk::python::bindRegistry(m);
+  pdk::python::bindFrames(m);
+  pdk::python::bindArchive(m);
+  pdk::python::bindServices(m);
+}
