@@ -14,6 +14,7 @@ TCP server), with the default register maps of both plugins (docs/devices.md):
           the network link for a while.
 
 Usage: plc_emulator.py [--host 127.0.0.1] [--port 0] [--joints 6] [--home q1,q2,...]
+                       [--robot-offset N] [--tool-offset N] [--word-order high_first|low_first]
 It prints "PLC emulator listening on HOST:PORT" once it accepts connections, and runs until
 SIGTERM or SIGINT.
 """
@@ -81,7 +82,11 @@ def signed16(value):
 class PlcProgram:
     """The PLC's cyclic program over its process image (the Modbus data blocks)."""
 
-    def __init__(self, joints, home, max_speed, watchdog_s):
+    def __init__(self, joints, home, max_speed, watchdog_s, robot_offset=0, tool_offset=0,
+                 low_word_first=False):
+        self.robot = robot_offset  # added to every robot address of the map
+        self.tool = tool_offset  # added to every tool address of the map
+        self.low_word_first = low_word_first
         self.coils = ModbusSequentialDataBlock(0, [0] * 1000)
         self.inputs = ModbusSequentialDataBlock(0, [0] * 1000)
         self.holding = ModbusSequentialDataBlock(0, [0] * 1000)
@@ -105,8 +110,15 @@ class PlcProgram:
         self.vacuum_kpa = 0.0
         self.was_holding = False
         self.cut_link_ms = 0
-        self.holding.setValues(HR_OVERRIDE, [100])
+        self.holding.setValues(self.robot + HR_OVERRIDE, [100])
         self.scan(0.0)  # the process image is complete before the first client connects
+
+    def to_words(self, value):
+        words = to_words(value)
+        return words[::-1] if self.low_word_first else words
+
+    def from_words(self, first, second):
+        return from_words(second, first) if self.low_word_first else from_words(first, second)
 
     def hr(self, address):
         return self.holding.getValues(address, 1)[0]
@@ -139,22 +151,22 @@ class PlcProgram:
 
     def scan_robot(self, dt):
         estop = bool(self.hr(RIG_ESTOP))
-        if self.coil(COIL_FAULT_RESET):
+        if self.coil(self.robot + COIL_FAULT_RESET):
             if not estop:
                 self.fault = 0
-            self.coils.setValues(COIL_FAULT_RESET, [0])
-        halted = self.coil(COIL_HALT) or self.fault or estop
+            self.coils.setValues(self.robot + COIL_FAULT_RESET, [0])
+        halted = self.coil(self.robot + COIL_HALT) or self.fault or estop
         if halted:
             self.moving = False
-        heartbeat = self.hr(HR_HEARTBEAT)
+        heartbeat = self.hr(self.robot + HR_HEARTBEAT)
         now = time.monotonic()
         if heartbeat != self.last_heartbeat:
             self.last_heartbeat = heartbeat
             self.heartbeat_seen = now
-        seq = self.hr(HR_MOVE_SEQ)
+        seq = self.hr(self.robot + HR_MOVE_SEQ)
         if seq != self.last_seq:
             self.last_seq = seq
-            self.input_regs.setValues(IR_ACK_SEQ, [seq])
+            self.input_regs.setValues(self.robot + IR_ACK_SEQ, [seq])
             if not halted:
                 self.begin_move()
         if self.moving and now - self.heartbeat_seen > self.watchdog_s:
@@ -168,10 +180,10 @@ class PlcProgram:
                 self.joints = list(self.target)
 
     def begin_move(self):
-        words = self.holding.getValues(HR_TARGET, 2 * len(self.joints))
-        self.target = [from_words(words[2 * i], words[2 * i + 1]) for i in range(len(self.joints))]
-        override = min(100, max(1, self.hr(HR_OVERRIDE))) / 100.0
-        wanted = self.hr(HR_SEGMENT_MS) / 1000.0 / override
+        words = self.holding.getValues(self.robot + HR_TARGET, 2 * len(self.joints))
+        self.target = [self.from_words(words[2 * i], words[2 * i + 1]) for i in range(len(self.joints))]
+        override = min(100, max(1, self.hr(self.robot + HR_OVERRIDE))) / 100.0
+        wanted = self.hr(self.robot + HR_SEGMENT_MS) / 1000.0 / override
         distance = max(abs(b - a) for a, b in zip(self.joints, self.target))
         self.start = list(self.joints)
         self.duration = max(wanted, distance / self.max_speed)
@@ -181,7 +193,7 @@ class PlcProgram:
 
     def scan_tool(self, dt):
         supply_ok = not self.hr(RIG_SUPPLY_FAULT)
-        on = self.coil(COIL_TOOL_ON) and supply_ok
+        on = self.coil(self.tool + COIL_TOOL_ON) and supply_ok
         part = bool(self.hr(RIG_PART_AT_TOOL))
         if self.hr(RIG_LOSE_PART):
             part = False
@@ -190,7 +202,7 @@ class PlcProgram:
             goal = VACUUM_HELD_KPA
         elif on:
             goal = VACUUM_OPEN_KPA
-        elif self.coil(COIL_BLOW_OFF) and supply_ok:
+        elif self.coil(self.tool + COIL_BLOW_OFF) and supply_ok:
             goal = BLOW_OFF_KPA
         else:
             goal = 0.0
@@ -200,20 +212,20 @@ class PlcProgram:
             part = False  # released: the part leaves the tool
         self.was_holding = holding
         self.holding.setValues(RIG_PART_AT_TOOL, [int(part)])
-        self.inputs.setValues(DI_PART_PRESENT, [int(holding), int(supply_ok)])
-        self.input_regs.setValues(IR_VACUUM, [signed16(self.vacuum_kpa * 10)])
+        self.inputs.setValues(self.tool + DI_PART_PRESENT, [int(holding), int(supply_ok)])
+        self.input_regs.setValues(self.tool + IR_VACUUM, [signed16(self.vacuum_kpa * 10)])
 
     def publish(self):
         in_position = not self.moving and all(
             to_words(a) == to_words(b) for a, b in zip(self.joints, self.target))
         estop = bool(self.hr(RIG_ESTOP))
-        self.inputs.setValues(DI_BUSY, [int(self.moving), int(in_position), int(not estop),
-                                        int(estop)])
-        self.input_regs.setValues(IR_FAULT, [self.fault])
+        self.inputs.setValues(self.robot + DI_BUSY,
+                              [int(self.moving), int(in_position), int(not estop), int(estop)])
+        self.input_regs.setValues(self.robot + IR_FAULT, [self.fault])
         words = []
         for q in self.joints:
-            words += to_words(q)
-        self.input_regs.setValues(IR_ACTUAL, words)
+            words += self.to_words(q)
+        self.input_regs.setValues(self.robot + IR_ACTUAL, words)
 
 
 class Listener:
@@ -242,7 +254,8 @@ class Listener:
 
 async def run(args):
     home = [float(v) for v in args.home.split(",")] if args.home else None
-    program = PlcProgram(args.joints, home, args.max_speed, args.watchdog_ms / 1000.0)
+    program = PlcProgram(args.joints, home, args.max_speed, args.watchdog_ms / 1000.0,
+                         args.robot_offset, args.tool_offset, args.word_order == "low_first")
     listener = Listener(program, args.host, args.port)
     await listener.listen()
     print(f"PLC emulator listening on {args.host}:{listener.port}", flush=True)
@@ -276,6 +289,12 @@ def main():
                         help="largest joint speed of the axes (rad/s or m/s)")
     parser.add_argument("--watchdog-ms", type=float, default=500,
                         help="a motion stops (fault 4) when the heartbeat stalls this long")
+    parser.add_argument("--robot-offset", type=int, default=0,
+                        help="added to every robot address of the default map")
+    parser.add_argument("--tool-offset", type=int, default=0,
+                        help="added to every tool address of the default map")
+    parser.add_argument("--word-order", choices=["high_first", "low_first"], default="high_first",
+                        help="which register of a joint's pair holds the high 16 bits")
     parser.add_argument("--scan-ms", type=float, default=4, help="PLC cycle time")
     args = parser.parse_args()
     # pymodbus logs every exception answer (an illegal address) and every dropped client.

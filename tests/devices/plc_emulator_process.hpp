@@ -40,6 +40,9 @@ class PlcEmulator {
     std::vector<double> home;  ///< start joints (their count is the number of axes)
     double maxSpeed = 3.0;     ///< rad/s
     int watchdogMs = 500;
+    int robotOffset = 0;  ///< added to every robot address of the default map
+    int toolOffset = 0;   ///< added to every tool address of the default map
+    bool lowWordFirst = false;
   };
 
   /// The running emulator, or null with `problem` saying why it did not start.
@@ -47,7 +50,10 @@ class PlcEmulator {
     std::vector<std::string> args = {PDK_PYTHON3, PDK_PLC_EMULATOR, "--host", "127.0.0.1",
                                       "--port", "0", "--max-speed",
                                       std::to_string(options.maxSpeed), "--watchdog-ms",
-                                      std::to_string(options.watchdogMs)};
+                                      std::to_string(options.watchdogMs), "--robot-offset",
+                                      std::to_string(options.robotOffset), "--tool-offset",
+                                      std::to_string(options.toolOffset), "--word-order",
+                                      options.lowWordFirst ? "low_first" : "high_first"};
     if (!options.home.empty()) {
       std::string home;
       for (const double q : options.home) home += (home.empty() ? "" : ",") + std::to_string(q);

@@ -108,6 +108,34 @@ TEST(ModbusGripperConfig, ARequiredInputLeftUnwiredIsRefused) {
   EXPECT_NE(configured.error().message.find("map.part_present"), std::string::npos);
 }
 
+TEST(ModbusGripperMap, ACouplerWithItsOwnIoMapIsDrivenThroughTheParameters) {
+  PlcEmulator::Options options;
+  options.toolOffset = 300;
+  std::string problem;
+  auto emulator = PlcEmulator::start(options, problem);
+  ASSERT_TRUE(emulator) << problem;
+  cell::Cell cell;
+  ServiceContext context{&cell};
+  plugins::ModbusGripper gripper;
+  const nlohmann::json map = {{"on", 400}, {"blow_off", 401}, {"part_present", 400},
+                              {"supply_ok", 401}, {"vacuum_level", 400}};
+  ASSERT_TRUE(gripper.configure(
+      params::withDefaults(plugins::ModbusGripper::schema(),
+                           {{"port", emulator->port()}, {"map", map}}),
+      context));
+  ASSERT_TRUE(gripper.connect({}));
+  ASSERT_TRUE(emulator->setRig(test_devices::kRigPartAtTool, 1));
+  auto grip = gripper.command({ToolAction::Grip}, {});
+  ASSERT_TRUE(grip) << grip.error().describe();
+  EXPECT_TRUE(grip->state.holding);
+  EXPECT_LT(grip->state.vacuumKpa, -40.0) << "the vacuum level register at 400 was read";
+  EXPECT_TRUE(emulator->coil(400));
+  auto release = gripper.command({ToolAction::Release}, {});
+  ASSERT_TRUE(release) << release.error().describe();
+  EXPECT_FALSE(release->state.holding);
+  EXPECT_FALSE(emulator->coil(400));
+}
+
 TEST_F(ModbusGripperOnEmulator, AGripWithoutAPartFailsTheGripCheckAndSwitchesOff) {
   ASSERT_TRUE(emulator_->setRig(test_devices::kRigPartAtTool, 0));
   connectWith({{"grip_timeout", 0.3}});

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <future>
+#include <map>
 #include <thread>
 
 #include "engine/test_suite/robot_control_suite.hpp"
@@ -110,6 +111,46 @@ TEST(PlcRobotLink, NoPlcAtTheAddressIsNotFoundNamingIt) {
   auto state = (*robot)->jointState();
   ASSERT_FALSE(state);
   EXPECT_EQ(state.error().code, ErrorCode::NotConnected);
+}
+
+TEST(PlcRobotMap, APlcProgramWithItsOwnMapAndWordOrderIsDrivenThroughTheParameters) {
+  test_suite::Harness harness(demoCell());
+  ASSERT_TRUE(harness.ok()) << harness.problem();
+  PlcEmulator::Options options{harness.cell().homeJoints};
+  options.robotOffset = 200;
+  options.lowWordFirst = true;
+  std::string problem;
+  auto emulator = PlcEmulator::start(options, problem);
+  ASSERT_TRUE(emulator) << problem;
+  nlohmann::json map;
+  for (const auto& [key, address] :
+       std::map<std::string, int>{{"move_sequence", 0}, {"segment_time", 1}, {"speed_override", 2},
+                                  {"heartbeat", 3}, {"target_joints", 10}, {"acknowledge", 0},
+                                  {"fault_code", 1}, {"actual_joints", 10}, {"busy", 0},
+                                  {"in_position", 1}, {"safety_ok", 2}, {"estop", 3},
+                                  {"halt", 0}, {"fault_reset", 1}})
+    map[key] = address + 200;
+  auto robot = harness.create<RobotControl>(
+      "PlcRobotControl", {{"port", emulator->port()}, {"map", map}, {"word_order", "low_first"},
+                          {"outputs", {{{"name", "bin_vibrator"}, {"coil", 208}}}}});
+  ASSERT_TRUE(robot) << robot.error().describe();
+  ASSERT_TRUE((*robot)->connect({}));
+  auto start = (*robot)->jointState();
+  ASSERT_TRUE(start) << start.error().describe();
+  for (std::size_t i = 0; i < start->positions.size(); ++i)
+    EXPECT_NEAR(start->positions[i], harness.cell().homeJoints[i], 1e-6)
+        << "joint " << i << " read low word first";
+  auto goal = start->positions;
+  goal[0] -= 0.2;
+  goal[2] += 0.1;
+  auto moved = (*robot)->execute(
+      test_suite::smoothMotion(harness.context().robot->jointNames(), start->positions, goal, 0.4),
+      {});
+  ASSERT_TRUE(moved) << moved.error().describe();
+  for (std::size_t i = 0; i < goal.size(); ++i)
+    EXPECT_NEAR(moved->finalState.positions[i], goal[i], 1e-6) << "joint " << i;
+  ASSERT_TRUE((*robot)->setOutput("bin_vibrator", true));
+  EXPECT_TRUE(emulator->coil(208));
 }
 
 TEST_F(PlcRobot, APlcFaultDuringAMotionIsAHardwareFaultNamingItAndTheRobotStands) {
