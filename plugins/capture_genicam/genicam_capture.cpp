@@ -71,7 +71,7 @@ struct GenICamCapture::DeviceSide {
 
   /// Opens the camera and sets its features (device thread).
   Status open(const GenICamSettings& settings) {
-    close();
+    close(/*answering=*/camera && !camera->controlLost());
     auto opened = openCamera(settings.camera);
     if (!opened) return std::unexpected(opened.error());
     if (auto status = (*opened)->apply(settings); !status) return status;

@@ -20,7 +20,7 @@ if(NOT PDK_ARV_FAKE_GV_CAMERA)
 endif()
 add_executable(test_capture_genicam_fake_camera fake_camera_test.cpp)
 target_link_libraries(test_capture_genicam_fake_camera PRIVATE pdk_capture_genicam_core
-  GTest::gtest_main)
+  PkgConfig::ARAVIS GTest::gtest_main)
 target_compile_options(test_capture_genicam_fake_camera PRIVATE -Wall -Wextra)
 target_compile_definitions(test_capture_genicam_fake_camera PRIVATE
   PDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -61,11 +61,13 @@ class FakeCamera {
   const std::string& serial() const { return serial_; }
   static const char* address() { return "127.0.0.1"; }
 
-  /// Starts the camera, dropping `lossPerThousand` of every 1000 stream packets, and waits until
+  /// Starts the camera, serving `genicamFile` instead of its own description when given,
+  /// dropping `lossPerThousand` of every 1000 stream packets, and waits until
   /// discovery finds it; a test failure (and false) when it does not within 10 s.
-  bool start(int lossPerThousand = 0) {
+  bool start(int lossPerThousand = 0, const std::string& genicamFile = "") {
     kill();
     lossPerThousand_ = lossPerThousand;
+    genicamFile_ = genicamFile;
     const std::string program = PDK_ARV_FAKE_GV_CAMERA;
     if (program.empty() || program.find("NOTFOUND") != std::string::npos) {
       ADD_FAILURE() << "arv-fake-gv-camera-0.8 was not found when the tests were configured; "
@@ -76,6 +78,10 @@ class FakeCamera {
     if (lossPerThousand > 0) {
       args.push_back("-r");
       args.push_back(std::to_string(lossPerThousand));
+    }
+    if (!genicamFile.empty()) {
+      args.push_back("-g");
+      args.push_back(genicamFile);
     }
     std::vector<char*> argv;
     for (auto& arg : args) argv.push_back(arg.data());
@@ -106,7 +112,7 @@ class FakeCamera {
   /// degraded it.
   void restoreNormal() {
     resume();
-    if (pid_ <= 0 || lossPerThousand_ != 0) start(0);
+    if (pid_ <= 0 || lossPerThousand_ != 0 || !genicamFile_.empty()) start(0);
   }
 
   /// Kills the camera at once (as a power cut would) and waits for it to end.
@@ -130,6 +136,7 @@ class FakeCamera {
   std::string serial_;
   pid_t pid_ = -1;
   int lossPerThousand_ = 0;
+  std::string genicamFile_;
 };
 
 }  // namespace pdk::capture_genicam::test

@@ -19,10 +19,12 @@
 #pragma GCC diagnostic pop
 #include "plugins/capture_genicam/aravis_camera.hpp"
 #include "plugins/capture_genicam/genicam_capture.hpp"
+#include "plugins/capture_genicam/test/fake_3d_camera.hpp"
 #include "plugins/capture_genicam/test/fake_camera.hpp"
 
 using namespace pdk;
 using namespace pdk::capture_genicam;
+using pdk::capture_genicam::test::Fake3dFeatures;
 using pdk::capture_genicam::test::FakeCamera;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -333,7 +335,59 @@ TEST_F(FakeGigECameraFaults, SerialThatDiffersFromTheCameraAtTheAddressIsNotFoun
   EXPECT_TRUE(contains(status.error().message, "not serial OTHER")) << status.error().message;
 }
 
+TEST_F(FakeGigECamera, Capture3dReadsTheScan3dFeaturesAndDecodesCoord3dC16) {
+  ASSERT_TRUE(test::startAs3dCamera(fake()));
+  Camera camera(bySerial({{"pixel_format_3d", "Coord3D_C16"}, {"intrinsics", "device"}}), 320,
+                240);
+  ASSERT_TRUE(camera->connect({}));
+  auto frame = camera->capture3D({});
+  ASSERT_TRUE(frame) << frame.error().describe();
+  const CameraIntrinsics& k = frame->intrinsics;
+  EXPECT_EQ(k.width, 320u);
+  EXPECT_EQ(k.height, 240u);
+  EXPECT_EQ(k.fx, Fake3dFeatures::focalLength) << "Scan3dFocalLength";
+  EXPECT_EQ(k.fy, Fake3dFeatures::focalLength);
+  EXPECT_EQ(k.cx, Fake3dFeatures::principalU) << "Scan3dPrincipalPointU";
+  EXPECT_EQ(k.cy, Fake3dFeatures::principalV) << "Scan3dPrincipalPointV";
+  const PointCloud& cloud = frame->cloud;
+  ASSERT_EQ(cloud.width, 320u);
+  ASSERT_EQ(cloud.height, 240u);
+  ASSERT_TRUE(cloud.isConsistent());
+  ASSERT_EQ(frame->depth.width, 320u);
+  // The raw values are whatever the fake camera sends; the decoding must still put every point
+  // at offset + raw x scale (mm) along its pixel's ray, with the invalid-data flag off.
+  EXPECT_EQ(cloud.validCount(), cloud.size()) << "no invalid-data value while the flag is off";
+  std::size_t offGrid = 0, offRay = 0;
+  for (std::size_t v = 0; v < cloud.height; ++v)
+    for (std::size_t u = 0; u < cloud.width; ++u) {
+      const Eigen::Vector3d p = cloud.points[v * cloud.width + u].cast<double>();
+      const double raw = (p.z() * 1000 - Fake3dFeatures::offsetC) / Fake3dFeatures::scaleC;
+      if (raw < -1e-3 || raw > 65535.001 || std::abs(raw - std::round(raw)) > 2e-3) ++offGrid;
+      const Eigen::Vector3d ray = k.ray(static_cast<double>(u), static_cast<double>(v));
+      if ((p - p.z() * ray).norm() > 1e-5) ++offRay;
+    }
+  EXPECT_EQ(offGrid, 0u) << "depths are Scan3dCoordinateOffset + raw x Scan3dCoordinateScale";
+  EXPECT_EQ(offRay, 0u) << "points lie on the rays of the device's intrinsics";
+}
+
+TEST_F(FakeGigECamera, Capture3dDecodesCoord3dAbc32fAndSwitchesBackTo2d) {
+  ASSERT_TRUE(test::startAs3dCamera(fake()));
+  Camera camera(bySerial({{"pixel_format_3d", "Coord3D_ABC32f"}}), 320, 240);
+  ASSERT_TRUE(camera->connect({}));
+  auto frame = camera->capture3D({});
+  ASSERT_TRUE(frame) << frame.error().describe();
+  EXPECT_EQ(frame->cloud.width, 320u);
+  EXPECT_EQ(frame->cloud.height, 240u);
+  EXPECT_TRUE(frame->cloud.isConsistent());
+  EXPECT_EQ(*camera->featureValue("PixelFormat"), "Coord3D_ABC32f");
+  auto gray = camera->capture2D({});
+  ASSERT_TRUE(gray) << "one device serves both: " << gray.error().describe();
+  EXPECT_EQ(gray->gray.width, 320u);
+  EXPECT_EQ(*camera->featureValue("PixelFormat"), "Mono8");
+}
+
 TEST_F(FakeGigECameraFaults, WrongPixelFormatNamesTheFormatsTheCameraOffers) {
+  ASSERT_TRUE(fake().start());  // the fake camera's own description: no 3D format
   Camera camera(bySerial());
   ASSERT_TRUE(camera->connect({}));
   auto frame = camera->capture3D({});
@@ -393,11 +447,20 @@ Subject fakeCameraInDemoCell() {
   return s;
 }
 
-// The fake camera serves no 3D pixel format: Capture3D is covered by the decoding tests and by
-// the wrong-pixel-format fault above.
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(Capture3DConformance);
+/// The fake camera as a 3D camera (its Scan3d intrinsics, Coord3D_C16) in the demo cell.
+Subject fake3dCameraInDemoCell() {
+  Subject s = fakeCameraInDemoCell();
+  s.label = "Fake3dGigECamera";
+  s.params = {{"serial", kSerial}, {"width", 320}, {"height", 240}, {"intrinsics", "device"}};
+  s.prepare = [](Harness&, nlohmann::json&) {
+    ASSERT_TRUE(capture_genicam::test::startAs3dCamera(fake()));
+  };
+  return s;
+}
 
 INSTANTIATE_TEST_SUITE_P(Aravis, Capture2DConformance, ::testing::Values(fakeCameraInDemoCell()),
+                         SubjectName{});
+INSTANTIATE_TEST_SUITE_P(Aravis, Capture3DConformance, ::testing::Values(fake3dCameraInDemoCell()),
                          SubjectName{});
 
 }  // namespace pdk::test_suite
