@@ -23,6 +23,8 @@ pybind11_add_module(pickingdk MODULE
   src/convert.cpp
   src/bind_core.cpp
   src/bind_archive.cpp
+  src/bind_runner.cpp
+  src/bind_studies.cpp
 )
 target_link_libraries(pickingdk PRIVATE pdk_engine pdk_io pdk_studies)
 target_include_directories(pickingdk PRIVATE ${PROJECT_SOURCE_DIR})

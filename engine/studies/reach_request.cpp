@@ -47,6 +47,10 @@ Result<PlannerChoice> choosePlanner(const plugin::Registry& registry,
 }
 
 Result<std::vector<Scenario>> readScenarios(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    return fail(ErrorCode::InvalidInput,
+                file.string() + " is a folder; give the scenario file (JSON) inside it");
   std::ifstream in(file);
   if (!in) return fail(ErrorCode::NotFound, "cannot open the scenario file " + file.string());
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -496,8 +496,9 @@ void bindServices(py::module_& m) {
         auto& localizer = as<Localization>(h, "localize");
         std::stop_source stop;
         auto poses = withoutGil([&] { return localizer.localize(*frame, stop.get_token()); });
+        if (!poses) raise(poses.error());
         py::list list;
-        for (const auto& p : unwrap(std::move(poses))) list.append(objectPoseToDict(p));
+        for (const auto& p : *poses) list.append(objectPoseToDict(p));
         return list;
       }, py::arg("frame"), "World poses of the parts found, best first: [{id, pose, score, visible_fraction}].")
       .def("compute_grasps", [](ServiceHandle& h, const std::shared_ptr<Frame>& frame, const py::list& poses,
@@ -509,8 +510,9 @@ void bindServices(py::module_& m) {
         request.robotState.positions = joints;
         std::stop_source stop;
         auto grasps = withoutGil([&] { return grasping.computeGrasps(request, stop.get_token()); });
+        if (!grasps) raise(grasps.error());
         py::list list;
-        for (const auto& g : unwrap(std::move(grasps))) list.append(graspToDict(g));
+        for (const auto& g : *grasps) list.append(graspToDict(g));
         return list;
       }, py::arg("frame"), py::arg("poses"), py::arg("joints") = std::vector<double>{},
          "Grasps for localized parts, best first.")

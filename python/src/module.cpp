@@ -13,4 +13,6 @@ PYBIND11_MODULE(pickingdk, m) {
   pdk::python::bindFrames(m);
   pdk::python::bindArchive(m);
   pdk::python::bindServices(m);
+  pdk::python::bindRunner(m);
+  pdk::python::bindStudies(m);
 }
