@@ -213,10 +213,8 @@ std::shared_ptr<ServiceHandle> createService(const std::string& service, const s
   context.cell = handle->cell.get();
   context.simulation = archive ? archive->simulation : std::make_shared<sim::SimulatedCell>();
   context.seed = seed;
-  if (!handle->cell->robot.urdf.empty()) {
-    auto model = robot::loadRobotModel(*handle->cell, context.dataDir);
-    if (model) handle->robot = *model;
-  }
+  if (!handle->cell->robot.urdf.empty())  // as the runner does: one model for every service
+    handle->robot = unwrap(robot::loadRobotModel(*handle->cell, context.dataDir));
   context.robot = handle->robot;
   context.log = [log = handle->log](LogLevel level, const std::string& line) { log->add(level, line); };
   handle->service = unwrap(registry()->create(impl.service, name));

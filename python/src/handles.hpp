@@ -50,6 +50,13 @@ struct ServiceHandle {
   std::shared_ptr<const robot::RobotModel> robot;
   std::shared_ptr<LogBuffer> log = std::make_shared<LogBuffer>();
   bool connected = false;
+
+  ServiceHandle() = default;
+  ServiceHandle(const ServiceHandle&) = delete;
+  ServiceHandle& operator=(const ServiceHandle&) = delete;
+  ~ServiceHandle() {
+    if (service && connected) service->disconnect();
+  }
 };
 
 /// Stable lower-case name of a log level ("debug", "info", "warning", "error").

@@ -39,3 +39,28 @@ def test_ppf_finds_a_part_of_a_synthetic_frame(demo_archive):
     position_mm, rotation_deg = min(errors)
     assert position_mm < 5.0, errors
     assert rotation_deg < 3.0, errors
+
+
+def test_other_python_threads_run_while_ppf_localizes(demo_archive):
+    import threading
+    archive = pickingdk.open_archive(demo_archive)
+    camera = pickingdk.create("capture3d", "VirtualCapture", {"part_count": 6}, archive=archive,
+                              seed=5)
+    frame = camera.capture3d()
+    localizer = pickingdk.create("localization", "PPFLocalization", archive=archive)
+    ticks = []
+    done = threading.Event()
+
+    def count():
+        while not done.is_set():
+            ticks.append(1)
+            done.wait(0.001)
+
+    counter = threading.Thread(target=count)
+    counter.start()
+    before = len(ticks)
+    localizer.localize(frame)  # holds no GIL while it computes
+    during = len(ticks) - before
+    done.set()
+    counter.join()
+    assert during > 10
