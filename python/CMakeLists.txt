@@ -25,6 +25,7 @@ pybind11_add_module(pickingdk MODULE
   src/bind_archive.cpp
   src/bind_runner.cpp
   src/bind_studies.cpp
+  src/bind_python_services.cpp
 )
 target_link_libraries(pickingdk PRIVATE pdk_engine pdk_io pdk_studies)
 target_include_directories(pickingdk PRIVATE ${PROJECT_SOURCE_DIR})

@@ -305,6 +305,7 @@ void bindErrors(py::module_& m) {
                           : py::make_tuple(baseClass());
     auto cls = py::reinterpret_steal<py::object>(
         PyErr_NewException(("pickingdk." + name).c_str(), bases.ptr(), nullptr));
+    cls.attr("code") = std::string(toString(code));  // also when raised from Python
     classes()[code] = cls;
     m.attr(name.c_str()) = cls;
     codes[py::str(std::string(toString(code)))] = cls;

@@ -70,5 +70,6 @@ void bindServices(py::module_& m);
 void bindArchive(py::module_& m);
 void bindRunner(py::module_& m);
 void bindStudies(py::module_& m);
+void bindPythonServices(py::module_& m);
 
 }  // namespace pdk::python

@@ -15,4 +15,5 @@ PYBIND11_MODULE(pickingdk, m) {
   pdk::python::bindServices(m);
   pdk::python::bindRunner(m);
   pdk::python::bindStudies(m);
+  pdk::python::bindPythonServices(m);
 }

@@ -17,8 +17,9 @@ def test_every_code_has_its_own_class():
     classes = pickingdk.error_classes
     assert sorted(classes) == sorted(CODES)
     assert len(set(classes.values())) == len(CODES)
-    for cls in classes.values():
+    for code, cls in classes.items():
         assert issubclass(cls, pickingdk.Error)
+        assert cls.code == code  # also on an exception raised from Python code
 
 
 @pytest.mark.parametrize("code", CODES)

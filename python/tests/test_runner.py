@@ -12,7 +12,8 @@ import pickingdk
 def _runner(archive_path, real_time_factor=0.0, part_count=3):
     archive = pickingdk.open_archive(archive_path)
     pipeline = archive.pipeline
-    pipeline["services"]["capture3d"]["params"].update(part_count=part_count, resolution_scale=0.5)
+    for camera in ("capture3d", "capture2d"):  # one device serves both
+        pipeline["services"][camera]["params"].update(part_count=part_count, resolution_scale=0.5)
     pipeline["services"]["robot_control"]["params"]["real_time_factor"] = real_time_factor
     archive.pipeline = pipeline
     return pickingdk.Runner(archive)
