@@ -58,9 +58,9 @@ void ScenePanel::onDocumentChanged() {
   if (text != loadedKey_) {
     loadedKey_ = text;
     ++sceneLoads_;
-    auto shown = scene_->setCell(doc_.cell(), doc_.dataDir());
+    // The document's robot model: the URDF is read again only when the cell's robot changes.
+    auto shown = scene_->setCell(doc_.cell(), doc_.dataDir(), doc_.robotModel());
     problems_ = shown ? QString() : QString::fromStdString(shown.error().message);
-    if (auto model = doc_.robotModel()) scene_->setRobotModel(model);
     if (!framedOnce_) {
       scene_->frameCell();
       framedOnce_ = true;

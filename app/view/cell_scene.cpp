@@ -1,6 +1,7 @@
 #include "app/view/cell_scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -80,6 +81,22 @@ struct CellScene::Impl {
   vtkSmartPointer<vtkActor> toolActor;
   std::vector<double> q;
 
+  /// Meshes read from files, by path and scale, with the file's size and time stamp when read.
+  struct CachedMesh {
+    std::uintmax_t size = 0;
+    std::filesystem::file_time_type stamp;
+    vtkSmartPointer<vtkPolyData> data;
+  };
+  std::map<std::pair<std::string, std::array<double, 3>>, CachedMesh> meshCache;
+  std::size_t meshReads = 0;
+  /// The mesh of `file` at `scale` from the cache, or read (errors name `what`).
+  Result<vtkSmartPointer<vtkPolyData>> mesh(const std::filesystem::path& file,
+                                            const Eigen::Vector3d& scale, const std::string& what);
+  Result<vtkSmartPointer<vtkPolyData>> mesh(const std::filesystem::path& file, double scale,
+                                            const std::string& what) {
+    return mesh(file, Eigen::Vector3d::Constant(scale), what);
+  }
+
   CloudLayer cloud;
   bool cloudAdded = false;
   std::vector<vtkSmartPointer<vtkActor>> partActors;  ///< reused by setParts
@@ -147,6 +164,26 @@ CellScene::~CellScene() {
     for (auto& prop : list) impl_->renderer->RemoveViewProp(prop);
 }
 
+Result<vtkSmartPointer<vtkPolyData>> CellScene::Impl::mesh(const std::filesystem::path& file,
+                                                            const Eigen::Vector3d& scale,
+                                                            const std::string& what) {
+  std::error_code sizeError, stampError;
+  const auto size = std::filesystem::file_size(file, sizeError);
+  const auto stamp = std::filesystem::last_write_time(file, stampError);
+  const auto key = std::make_pair(file.lexically_normal().string(),
+                                  std::array<double, 3>{scale.x(), scale.y(), scale.z()});
+  if (!sizeError && !stampError)
+    if (auto it = meshCache.find(key);
+        it != meshCache.end() && it->second.size == size && it->second.stamp == stamp)
+      return it->second.data;
+  ++meshReads;
+  auto soup = geometry::loadTriangleMesh(file, scale, what);
+  if (!soup) return std::unexpected(soup.error());
+  auto data = vtk::polyData(*soup);
+  if (!sizeError && !stampError) meshCache[key] = {size, stamp, data};
+  return data;
+}
+
 void CellScene::Impl::buildStatic(std::vector<std::string>& problems) {
   // Cell floor: a grid of 0.5 m around the robot, and the world frame.
   std::vector<Eigen::Vector3d> grid;
@@ -160,13 +197,13 @@ void CellScene::Impl::buildStatic(std::vector<std::string>& problems) {
   addFrame(Layer::Frames, Pose::Identity(), 0.25, 3.0f);
 
   for (const auto& placement : cell.environment) {
-    auto soup = geometry::loadTriangleMesh(dataDir / placement.mesh, placement.scale,
-                                           "cell.environment '" + placement.name + "'");
-    if (!soup) {
-      problems.push_back(soup.error().message);
+    auto data = mesh(dataDir / placement.mesh, placement.scale,
+                     "cell.environment '" + placement.name + "'");
+    if (!data) {
+      problems.push_back(data.error().message);
       continue;
     }
-    auto actor = vtk::surfaceActor(vtk::polyData(*soup), {0.6, 0.62, 0.6});
+    auto actor = vtk::surfaceActor(*data, {0.6, 0.62, 0.6});
     vtk::setPose(actor, placement.pose);
     add(Layer::Environment, actor);
   }
@@ -209,21 +246,19 @@ void CellScene::Impl::buildStatic(std::vector<std::string>& problems) {
 
   part = nullptr;
   if (!cell.part.mesh.empty()) {
-    auto soup =
-        geometry::loadTriangleMesh(dataDir / cell.part.mesh, cell.part.meshScale, "cell.part.mesh");
-    if (soup)
-      part = vtk::polyData(*soup);
+    auto data = mesh(dataDir / cell.part.mesh, cell.part.meshScale, "cell.part.mesh");
+    if (data)
+      part = *data;
     else
-      problems.push_back(soup.error().message);
+      problems.push_back(data.error().message);
   }
   tool = nullptr;
   if (!cell.tool.mesh.empty()) {
-    auto soup =
-        geometry::loadTriangleMesh(dataDir / cell.tool.mesh, cell.tool.meshScale, "cell.tool.mesh");
-    if (soup)
-      tool = vtk::polyData(*soup);
+    auto data = mesh(dataDir / cell.tool.mesh, cell.tool.meshScale, "cell.tool.mesh");
+    if (data)
+      tool = *data;
     else
-      problems.push_back(soup.error().message);
+      problems.push_back(data.error().message);
   }
   if (!tool) {
     // No tool mesh: a rod from the flange to the TCP.
@@ -242,25 +277,18 @@ void CellScene::Impl::buildRobot(std::vector<std::string>& problems) {
   clear(Layer::Robot);
   clear(Layer::Tool);
   if (!model) return;
-  std::map<std::string, vtkSmartPointer<vtkPolyData>> meshCache;
   for (std::size_t i = 0; i < model->links().size(); ++i) {
     const auto& link = model->links()[i];
     for (const auto& visual : link.visuals) {
       vtkSmartPointer<vtkPolyData> data;
       switch (visual.type) {
         case robot::GeometryType::Mesh: {
-          const std::string key = visual.meshFile.string();
-          if (auto it = meshCache.find(key); it != meshCache.end()) {
-            data = it->second;
+          auto read = mesh(visual.meshFile, visual.scale, "link '" + link.name + "' visual");
+          if (!read) {
+            problems.push_back(read.error().message);
             break;
           }
-          auto soup = geometry::loadTriangleMesh(visual.meshFile, visual.scale,
-                                                 "link '" + link.name + "' visual");
-          if (!soup) {
-            problems.push_back(soup.error().message);
-            break;
-          }
-          data = meshCache[key] = vtk::polyData(*soup);
+          data = *read;
           break;
         }
         case robot::GeometryType::Box:
@@ -287,7 +315,10 @@ void CellScene::Impl::buildRobot(std::vector<std::string>& problems) {
   }
 }
 
-Status CellScene::setCell(const cell::Cell& cell, const std::filesystem::path& dataDir) {
+std::size_t CellScene::meshFileReads() const { return impl_->meshReads; }
+
+Status CellScene::setCell(const cell::Cell& cell, const std::filesystem::path& dataDir,
+                          std::shared_ptr<const robot::RobotModel> robot) {
   auto& d = *impl_;
   for (Layer layer : {Layer::Environment, Layer::Bin, Layer::Robot, Layer::Tool, Layer::Camera,
                       Layer::Frames, Layer::GraspPoints, Layer::Parts, Layer::Poses, Layer::Grasp,
@@ -298,8 +329,8 @@ Status CellScene::setCell(const cell::Cell& cell, const std::filesystem::path& d
   std::vector<std::string> problems;
   d.buildStatic(problems);
   d.cloud.setHeightVolume(cell.bin.pose, cell.bin.innerSize);  // colours span the bin, not its rim
-  d.model = nullptr;
-  if (!cell.robot.urdf.empty()) {
+  d.model = std::move(robot);
+  if (!d.model && !cell.robot.urdf.empty()) {
     auto model = robot::loadRobotModel(cell, dataDir);
     if (model)
       d.model = *model;

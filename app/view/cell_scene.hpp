@@ -81,8 +81,14 @@ class CellScene {
 
   /// Builds the static scene and the robot of `cell`, loading meshes and the URDF from `dataDir`.
   /// Whatever cannot be loaded is left out and reported (one message per problem) in the result's
-  /// error; everything else is shown.
-  Status setCell(const cell::Cell& cell, const std::filesystem::path& dataDir);
+  /// error; everything else is shown. `robot`, when given, is the cell's robot model already
+  /// loaded by the caller, and the URDF is not read again. Mesh files are read once and kept
+  /// while their size and time stamp stay the same, so a changed bin or pose rebuilds the scene
+  /// without reading any mesh.
+  Status setCell(const cell::Cell& cell, const std::filesystem::path& dataDir,
+                 std::shared_ptr<const robot::RobotModel> robot = nullptr);
+  /// How many mesh files the scene has read so far (the cache's misses).
+  std::size_t meshFileReads() const;
   /// Uses `model` for the robot instead of loading the cell's URDF (call after setCell).
   void setRobotModel(std::shared_ptr<const robot::RobotModel> model);
   /// The robot model in use (null without a robot).

@@ -7,6 +7,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QScrollBar>
 #include <QTableWidget>
@@ -211,8 +212,8 @@ class WizardFeaturesTest : public QObject {
     QVERIFY2(poses->dragMessage().isEmpty(), qPrintable(poses->dragMessage()));
   }
 
-  // The tool comes before the poses, so the poses page's TCP is the tool's; typing a name or a
-  // TCP reads no mesh and no URDF again.
+  // The tool comes before the poses, so the poses page's TCP is the tool's; typing a name, a TCP
+  // or the bin's size reads no mesh and no URDF again.
   void editsReloadOnlyWhatTheyChange() {
     wizard::WizardWindow w(registry_);
     auto* poses = openDemoAt<wizard::PosesPage>(w);
@@ -236,6 +237,18 @@ class WizardFeaturesTest : public QObject {
     QVERIFY(model);
     QCOMPARE(w.document().robotLoads(), urdfReads);
     QVERIFY(model->flangeFromTcp().isApprox(w.document().cell().tool.flangeFromTcp));
+    // Typing the bin's size redraws the scene but reads no mesh and no URDF.
+    const std::size_t meshReads = w.scene()->cellScene()->meshFileReads();
+    const int loadsBefore = w.scene()->sceneLoads();
+    QElapsedTimer typing;
+    typing.start();
+    for (const double x : {0.5, 0.55, 0.56})
+      w.document().edit("bin size", [&](wizard::DocumentState& s) { s.cell.bin.innerSize.x() = x; },
+                        10);
+    qInfo("3 bin-size keystrokes: %lld ms", static_cast<long long>(typing.elapsed()));
+    QCOMPARE(w.scene()->sceneLoads(), loadsBefore + 3);
+    QCOMPARE(w.scene()->cellScene()->meshFileReads(), meshReads);
+    QCOMPARE(w.document().robotLoads(), urdfReads);
   }
 
   void clickThroughAMarkerHitsThePart() {
