@@ -8,6 +8,7 @@
 #include "engine/archive/archive.hpp"
 #include "engine/plugin/registry.hpp"
 #include "engine/robot/robot_model.hpp"
+#include "engine/geometry/part_geometry.hpp"
 #include "wizard/document.hpp"
 #include "wizard/model_import.hpp"
 #include "wizard/test/xacro_robot.hpp"
@@ -103,6 +104,16 @@ class DocumentTest : public QObject {
              std::string("collision"));
     QCOMPARE(link1.visuals.front().meshFile.parent_path().filename().string(),
              std::string("visual"));
+    // A COLLADA visual comes in with its axes as they are (Z up): the same box as its STL twin.
+    const auto& link6 = model->links().at(static_cast<std::size_t>(model->linkIndex("link_6")));
+    QCOMPARE(link6.visuals.front().meshFile.extension().string(), std::string(".dae"));
+    QVERIFY(link6.visuals.front().mesh && link6.collisions.front().mesh);
+    const auto visualBox = geometry::boundingBox(link6.visuals.front().mesh->vertices);
+    const auto collisionBox = geometry::boundingBox(link6.collisions.front().mesh->vertices);
+    QVERIFY(collisionBox.sizes().minCoeff() > 0.01);
+    QVERIFY2(visualBox.min().isApprox(collisionBox.min(), 1e-5) &&
+                 visualBox.max().isApprox(collisionBox.max(), 1e-5),
+             "the DAE visual and the STL collision mesh of link_6 differ");
   }
 
   void importOfAMissingFileSaysSo() {
