@@ -89,7 +89,10 @@ std::vector<params::Descriptor> GripperGrasping::commonSchema() {
           .range(0, 90)
           .defaults(45.0)
           .withDoc("Largest angle between the approach and the vertical after "
-                   "using the grasp point's tilt tolerance."),
+                   "using the grasp point's tilt tolerance. A grasp point is turned towards "
+                   "the vertical by at most its tilt tolerance and at most the angle the tool "
+                   "holds at (a cup's seal angle), so a part tilted more than this limit plus "
+                   "that angle has no grasp from that point."),
       real("wall_padding")
           .withLabel("Bin padding")
           .withUnit("mm")

@@ -53,7 +53,9 @@ params::Schema PassiveGripperGrasping::schema() {
                   .range(0.01, 50)
                   .defaults(2.0)
                   .withDoc("How far the surface may lie from the face's plane and still count as "
-                           "contact (cup lip compliance)."));
+                           "contact (cup lip compliance). It sets the seal angle, "
+                           "atan(0.8 x tolerance / cup radius), the most the cup is tilted off a "
+                           "face: 6.1 deg for a 30 mm cup at 2 mm."));
   s.push_back(real("contact_depth")
                   .withLabel("Contact depth")
                   .withUnit("mm")
