@@ -22,6 +22,7 @@ pybind11_add_module(pickingdk MODULE
   src/module.cpp
   src/convert.cpp
   src/bind_core.cpp
+  src/bind_motion.cpp
   src/bind_archive.cpp
   src/bind_runner.cpp
   src/bind_studies.cpp

@@ -172,16 +172,6 @@ std::shared_ptr<Frame> frameFromArrays(const py::array_t<float, py::array::c_sty
 
 // ---- services -----------------------------------------------------------------------------
 
-template <class Interface>
-Interface& as(ServiceHandle& h, const char* method) {
-  auto* typed = dynamic_cast<Interface*>(h.service.get());
-  if (!typed)
-    raise({ErrorCode::Unsupported, h.name + " is a " + std::string(toKey(h.type)) +
-                                       " service; it has no " + method + "()"});
-  if (!h.connected)
-    raise({ErrorCode::NotConnected, h.name + " is not connected: call connect() first"});
-  return *typed;
-}
 
 std::shared_ptr<ServiceHandle> createService(const std::string& service, const std::string& name,
                                              const py::object& paramsObject,

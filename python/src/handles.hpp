@@ -12,6 +12,7 @@
 #include "engine/robot/robot_model.hpp"
 #include "engine/services/service.hpp"
 #include "engine/sim/simulated_cell.hpp"
+#include "python/src/convert.hpp"
 
 namespace pdk::python {
 
@@ -58,6 +59,22 @@ struct ServiceHandle {
     if (service && connected) service->disconnect();
   }
 };
+
+/// The handle's service as `Interface`: UnsupportedError when it is another kind of service,
+/// NotConnectedError before connect().
+template <class Interface>
+Interface& as(ServiceHandle& h, const char* method) {
+  auto* typed = dynamic_cast<Interface*>(h.service.get());
+  if (!typed)
+    raise({ErrorCode::Unsupported, h.name + " is a " + std::string(toKey(h.type)) +
+                                       " service; it has no " + method + "()"});
+  if (!h.connected)
+    raise({ErrorCode::NotConnected, h.name + " is not connected: call connect() first"});
+  return *typed;
+}
+
+/// Adds the calls of the motion services (path planning, robot, gripper) to pickingdk.Service.
+void bindMotionServices(py::module_& m);
 
 /// Stable lower-case name of a log level ("debug", "info", "warning", "error").
 const char* levelName(LogLevel level);

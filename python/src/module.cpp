@@ -3,6 +3,7 @@
 
 #include "engine/version.hpp"
 #include "python/src/convert.hpp"
+#include "python/src/handles.hpp"
 
 PYBIND11_MODULE(pickingdk, m) {
   m.doc() = "PickingDK from Python: plugins, services, frames as numpy arrays, archives, the "
@@ -13,6 +14,7 @@ PYBIND11_MODULE(pickingdk, m) {
   pdk::python::bindFrames(m);
   pdk::python::bindArchive(m);
   pdk::python::bindServices(m);
+  pdk::python::bindMotionServices(m);
   pdk::python::bindRunner(m);
   pdk::python::bindStudies(m);
   pdk::python::bindPythonServices(m);
