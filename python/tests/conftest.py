@@ -5,6 +5,13 @@ import pathlib
 
 import pytest
 
+try:
+    import pickingdk  # noqa: F401  (the module under test, from the build tree)
+except ImportError as error:
+    raise pytest.UsageError(
+        f"cannot import pickingdk ({error}): build the pickingdk target and run with "
+        "PYTHONPATH=<build>/python /usr/bin/python3, or through ctest -R python_pytest") from error
+
 
 def _archive(variable):
     value = os.environ.get(variable)
