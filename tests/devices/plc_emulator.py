@@ -89,10 +89,10 @@ class PlcProgram:
         self.low_word_first = low_word_first
         self.coils = ModbusSequentialDataBlock(0, [0] * 1000)
         self.inputs = ModbusSequentialDataBlock(0, [0] * 1000)
-        self.holding = ModbusSequentialDataBlock(0, [0] * 1000)
+        self.holding_regs = ModbusSequentialDataBlock(0, [0] * 1000)
         self.input_regs = ModbusSequentialDataBlock(0, [0] * 1000)
         self.context = ModbusServerContext(
-            slaves=ModbusSlaveContext(di=self.inputs, co=self.coils, hr=self.holding,
+            slaves=ModbusSlaveContext(di=self.inputs, co=self.coils, hr=self.holding_regs,
                                       ir=self.input_regs, zero_mode=True),
             single=True)
         self.joints = list(home) if home else [0.0] * joints
@@ -110,7 +110,7 @@ class PlcProgram:
         self.vacuum_kpa = 0.0
         self.was_holding = False
         self.cut_link_ms = 0
-        self.holding.setValues(self.robot + HR_OVERRIDE, [100])
+        self.holding_regs.setValues(self.robot + HR_OVERRIDE, [100])
         self.scan(0.0)  # the process image is complete before the first client connects
 
     def to_words(self, value):
@@ -121,7 +121,7 @@ class PlcProgram:
         return from_words(second, first) if self.low_word_first else from_words(first, second)
 
     def hr(self, address):
-        return self.holding.getValues(address, 1)[0]
+        return self.holding_regs.getValues(address, 1)[0]
 
     def coil(self, address):
         return bool(self.coils.getValues(address, 1)[0])
@@ -136,13 +136,13 @@ class PlcProgram:
         injected = self.hr(RIG_FAULT)
         if injected:
             self.trip(injected)
-            self.holding.setValues(RIG_FAULT, [0])
+            self.holding_regs.setValues(RIG_FAULT, [0])
         if self.hr(RIG_ESTOP):
             self.trip(FAULT_ESTOP)
         cut = self.hr(RIG_CUT_LINK_MS)
         if cut:
             self.cut_link_ms = cut
-            self.holding.setValues(RIG_CUT_LINK_MS, [0])
+            self.holding_regs.setValues(RIG_CUT_LINK_MS, [0])
 
     def trip(self, code):
         if not self.fault:
@@ -180,7 +180,7 @@ class PlcProgram:
                 self.joints = list(self.target)
 
     def begin_move(self):
-        words = self.holding.getValues(self.robot + HR_TARGET, 2 * len(self.joints))
+        words = self.holding_regs.getValues(self.robot + HR_TARGET, 2 * len(self.joints))
         self.target = [self.from_words(words[2 * i], words[2 * i + 1]) for i in range(len(self.joints))]
         override = min(100, max(1, self.hr(self.robot + HR_OVERRIDE))) / 100.0
         wanted = self.hr(self.robot + HR_SEGMENT_MS) / 1000.0 / override
@@ -197,7 +197,7 @@ class PlcProgram:
         part = bool(self.hr(RIG_PART_AT_TOOL))
         if self.hr(RIG_LOSE_PART):
             part = False
-            self.holding.setValues(RIG_LOSE_PART, [0])
+            self.holding_regs.setValues(RIG_LOSE_PART, [0])
         if on and part:
             goal = VACUUM_HELD_KPA
         elif on:
@@ -211,7 +211,7 @@ class PlcProgram:
         if self.was_holding and not on:
             part = False  # released: the part leaves the tool
         self.was_holding = holding
-        self.holding.setValues(RIG_PART_AT_TOOL, [int(part)])
+        self.holding_regs.setValues(RIG_PART_AT_TOOL, [int(part)])
         self.inputs.setValues(self.tool + DI_PART_PRESENT, [int(holding), int(supply_ok)])
         self.input_regs.setValues(self.tool + IR_VACUUM, [signed16(self.vacuum_kpa * 10)])
 
