@@ -64,3 +64,19 @@ def test_a_malformed_cell_is_refused_on_assignment(demo_archive):
         archive.cell = cell
     assert "bin" in caught.value.message
     assert archive.cell["bin"] != "not an object"  # left as it was
+
+
+def test_a_failed_save_leaves_the_existing_archive_untouched(demo_archive, tmp_path):
+    target = tmp_path / "copy.pdk"
+    archive = pickingdk.open_archive(demo_archive)
+    archive.save(target)
+    before = target.read_bytes()
+    cell = archive.cell
+    cell["name"] = "never saved"
+    archive.cell = cell
+    (archive.data_dir / cell["part"]["mesh"]).unlink()  # a file the archive needs is gone
+    with pytest.raises(pickingdk.Error) as caught:
+        archive.save(target)
+    assert cell["part"]["mesh"].split("/")[-1] in caught.value.message
+    assert target.read_bytes() == before
+    assert [p.name for p in tmp_path.iterdir()] == ["copy.pdk"]
