@@ -32,12 +32,19 @@ target_link_libraries(pickingdk PRIVATE pdk_engine pdk_io pdk_studies)
 target_include_directories(pickingdk PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(pickingdk PRIVATE -Wall -Wextra)
 set_target_properties(pickingdk PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+# Type stubs beside the module, for editors and type checkers.
+configure_file(pickingdk.pyi ${CMAKE_BINARY_DIR}/python/pickingdk.pyi COPYONLY)
 
 if(PDK_BUILD_TESTS)
-  # pytest through ctest, against the module of this build tree and its plugins.
-  add_test(NAME python_pytest
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python_pytest PROPERTIES
-    TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PDK_DEMO_ARCHIVE=${PDK_DEMO_ARCHIVE};PDK_DEMO_GROUND_TRUTH_ARCHIVE=${PDK_DEMO_GROUND_TRUTH_ARCHIVE}")
+  # pytest through ctest, against the module of this build tree and its plugins: one ctest test
+  # per test file (python_test_archive, ...), so they run in parallel and each stays short.
+  file(GLOB python_test_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+  foreach(test_file IN LISTS python_test_files)
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME python_${test_name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
+    set_tests_properties(python_${test_name} PROPERTIES
+      TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PDK_DEMO_ARCHIVE=${PDK_DEMO_ARCHIVE};PDK_DEMO_GROUND_TRUTH_ARCHIVE=${PDK_DEMO_GROUND_TRUTH_ARCHIVE}")
+  endforeach()
 endif()

@@ -10,14 +10,14 @@ try:
 except ImportError as error:
     raise pytest.UsageError(
         f"cannot import pickingdk ({error}): build the pickingdk target and run with "
-        "PYTHONPATH=<build>/python /usr/bin/python3, or through ctest -R python_pytest") from error
+        "PYTHONPATH=<build>/python /usr/bin/python3, or through ctest -R python_") from error
 
 
 def _archive(variable):
     value = os.environ.get(variable)
     if not value:
         pytest.fail(f"{variable} is not set: run these tests through ctest "
-                    "(ctest --test-dir build -R python_pytest), which sets it")
+                    "(ctest --test-dir build -R python_), which sets it")
     path = pathlib.Path(value)
     if not path.is_file():
         pytest.fail(f"{path} does not exist: build the pdk_demo_archive target first")
