@@ -127,15 +127,29 @@ class RunnerHandle {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
     });
+    // Whatever happens in the run (even an exception): the watcher ends, Python's SIGINT
+    // handler comes back.
+    struct Restore {
+      RunnerHandle& self;
+      std::atomic<bool>& done;
+      std::thread& watcher;
+      bool mainThread;
+      void (*previous)(int);
+      ~Restore() {
+        done.store(true);
+        if (watcher.joinable()) watcher.join();
+        self.running_ = false;
+        if (mainThread) std::signal(SIGINT, previous);
+      }
+    };
     nlohmann::json report;
     {
+      // Released first, restored second: the watcher is joined without the GIL, since an
+      // emergency stop it makes may call the Python callback.
       py::gil_scoped_release release;
+      Restore restore{*this, done, watcher, mainThread, previous};
       report = call();
-      done.store(true);
-      watcher.join();
     }
-    running_ = false;
-    if (mainThread) std::signal(SIGINT, previous);
     callback_ = py::object();
     if (interrupted.exchange(false)) {
       // The cell is halted; leave it idle and ready, then hand the interrupt to Python.
@@ -160,6 +174,10 @@ class RunnerHandle {
       callback_(eventToDict(event));
     } catch (py::error_already_set& error) {
       callbackError_ = std::move(error);
+      runner_->requestStop();
+    } catch (const std::exception& error) {  // e.g. an event pybind11 could not convert
+      PyErr_SetString(PyExc_RuntimeError, error.what());
+      callbackError_ = py::error_already_set();
       runner_->requestStop();
     }
   }
