@@ -137,3 +137,5 @@ add_subdirectory(io)
 # pdk_studies: datasets, evaluation, sweeps and the reach study, shared by the CLI, the Python
 # module and the GUIs.
 add_subdirectory(studies)
+# pdk_robot_link: the robot link protocol and its TCP transport (SocketRobotControl, robot-sim).
+add_subdirectory(robot_link)
