@@ -16,11 +16,12 @@ add_executable(pdk
   localize/scene_view.cpp
   cmd_reach.cpp
   cmd_sweep.cpp
+  cmd_robot_sim.cpp
   progress.cpp
 )
 target_include_directories(pdk PRIVATE ${CLI11_INCLUDE_DIR})
 # The studies (dataset, eval, sweep, reach) live in engine/studies; the commands parse and print.
-target_link_libraries(pdk PRIVATE pdk_engine pdk_io pdk_studies)
+target_link_libraries(pdk PRIVATE pdk_engine pdk_io pdk_studies pdk_robot_link)
 # Installed, pdk finds the engine beside it in <prefix>/lib.
 set_target_properties(pdk PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS pdk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)

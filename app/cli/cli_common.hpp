@@ -54,5 +54,6 @@ void addEvalCommand(CLI::App& app, CommonOptions& options);
 void addLocalizeCommand(CLI::App& app, CommonOptions& options);
 void addReachCommand(CLI::App& app, CommonOptions& options);
 void addSweepCommand(CLI::App& app, CommonOptions& options);
+void addRobotSimCommand(CLI::App& app, CommonOptions& options);
 
 }  // namespace pdk::cli

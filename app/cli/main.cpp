@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
 
   for (CommandAdder add : {&addPluginsCommand, &addValidateCommand, &addPackCommand,
                            &addUnpackCommand, &addRunCommand, &addDatasetCommand, &addEvalCommand,
-                           &addLocalizeCommand, &addReachCommand, &addSweepCommand})
+                           &addLocalizeCommand, &addReachCommand, &addSweepCommand,
+                           &addRobotSimCommand})
     add(app, options);
 
   try {
