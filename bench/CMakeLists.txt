@@ -61,3 +61,10 @@ if(TARGET pdk_capture_genicam_core)
   target_link_libraries(genicam_bench PRIVATE pdk_capture_genicam_core)
   target_compile_options(genicam_bench PRIVATE -Wall -Wextra)
 endif()
+
+# The robot link: state round trip and streaming rate against `pdk robot-sim` (a timed CLI).
+if(TARGET pdk_robot_socket_core)
+  add_executable(robot_link_bench robot_link_bench.cpp)
+  target_link_libraries(robot_link_bench PRIVATE pdk_robot_socket_core)
+  target_compile_options(robot_link_bench PRIVATE -Wall -Wextra)
+endif()

@@ -32,6 +32,8 @@ struct SimOptions {
   int faultAtMotion = 0;
   robot_link::ServerOptions hooks;
   int version = robot_link::kProtocolVersion;
+  bool pad = false;
+  std::string connectTo;  ///< HOST:PORT: connect out to PickingDK instead of listening
 };
 
 std::atomic<bool> stopRequested{false};
@@ -98,6 +100,7 @@ void run(const SimOptions& o, const CommonOptions& common) {
   options.controller = "pdk robot-sim (VirtualRobotControl, cell " + source.cell.name + ")";
   options.statePeriod = o.statePeriodMs * 1e-3;
   options.version = static_cast<std::uint16_t>(o.version);
+  options.padTo = o.pad ? 16 : 1;
   for (const auto& input : o.inputs) {
     const auto eq = input.find('=');
     if (eq == std::string::npos || (input.substr(eq + 1) != "0" && input.substr(eq + 1) != "1"))
@@ -106,11 +109,29 @@ void run(const SimOptions& o, const CommonOptions& common) {
     options.inputs[input.substr(0, eq)] = input.substr(eq + 1) == "1";
   }
   robot_link::RobotServer server(robot, model, model->jointNames(), options);
-  orThrow(server.listen(o.host, o.port));
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
-  std::cout << "robot-sim listening on " << o.host << ":" << server.port() << std::endl;
-  std::jthread serving([&](std::stop_token stop) { server.serve(stop); });
+  std::jthread serving;
+  if (!o.connectTo.empty()) {
+    const auto colon = o.connectTo.rfind(':');
+    int port = 0;
+    try {
+      port = colon == std::string::npos ? 0 : std::stoi(o.connectTo.substr(colon + 1));
+    } catch (const std::exception&) {
+    }
+    if (port <= 0 || port > 65535)
+      throw CommandError{{ErrorCode::InvalidParameter,
+                          "--connect-to '" + o.connectTo + "' is not HOST:PORT"}};
+    const std::string host = o.connectTo.substr(0, colon);
+    std::cout << "robot-sim connecting to " << host << ":" << port << std::endl;
+    serving = std::jthread([&, host, port](std::stop_token stop) {
+      server.serveOutgoing(host, port, stop);
+    });
+  } else {
+    orThrow(server.listen(o.host, o.port));
+    std::cout << "robot-sim listening on " << o.host << ":" << server.port() << std::endl;
+    serving = std::jthread([&](std::stop_token stop) { server.serve(stop); });
+  }
   while (!stopRequested) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   serving.request_stop();
   serving.join();
@@ -129,12 +150,17 @@ void addRobotSimCommand(CLI::App& app, CommonOptions& common) {
   cmd->add_option("--host", o->host, "Address to listen on; 127.0.0.1 (default) is loopback only");
   cmd->add_option("--port", o->port, "TCP port; 0 picks a free one (printed)")
       ->check(CLI::Range(0, 65535));
+  cmd->add_option("--connect-to", o->connectTo,
+                  "Connect out to PickingDK at HOST:PORT (SocketRobotControl with connection "
+                  "'listen', as the URScript program does) instead of listening");
   cmd->add_option("--real-time-factor", o->realTimeFactor,
                   "Wall-clock seconds per motion second (1: real time, 0.25: four times faster)")
       ->check(CLI::Range(0.01, 10.0));
   cmd->add_option("--state-period", o->statePeriodMs, "Milliseconds between streamed states")
       ->check(CLI::Range(1.0, 1000.0));
   cmd->add_option("--input", o->inputs, "A digital input and its value, NAME=0 or NAME=1 (repeatable)");
+  cmd->add_flag("--pad-to-16", o->pad,
+                "Pad every message to a multiple of 16 bytes, as the KUKA program does");
   auto* faults = "Fault injection (tests)";
   cmd->add_option("--fault-at-motion", o->faultAtMotion,
                   "The n-th motion ends half-way in a controller fault")

@@ -75,7 +75,7 @@ MessageType typeOf(const Message& m) {
 }
 
 std::size_t maxWaypointsPerChunk(std::size_t joints) {
-  return (kMaxPayload - kMoveHead) / (8 * (joints + 1));
+  return (kMaxPayload - kMoveHead - kMaxPadding) / (8 * (joints + 1));
 }
 
 Result<std::vector<std::uint8_t>> encodePayload(const Message& message) {
@@ -187,10 +187,10 @@ Result<std::vector<std::uint8_t>> encodePayload(const Message& message) {
 }
 
 Result<std::vector<std::uint8_t>> encode(const Message& message, std::uint32_t request,
-                                         std::uint16_t version) {
+                                         std::uint16_t version, std::size_t padTo) {
   auto payload = encodePayload(message);
   if (!payload) return std::unexpected(payload.error());
-  return encodeFrame(typeOf(message), request, *payload, version);
+  return encodeFrame(typeOf(message), request, *payload, version, padTo);
 }
 
 Result<Message> decode(const Frame& frame) {
@@ -231,7 +231,8 @@ Result<Message> decode(const Frame& frame) {
       const std::size_t joints = readCount(r, "joints", kMaxJoints);
       const std::size_t count = r.u32("waypoint count");
       // The count must match the bytes that follow before anything is allocated for it.
-      if (r.ok() && count * 8 * (joints + 1) != r.remaining())
+      if (r.ok() && (count * 8 * (joints + 1) > r.remaining() ||
+                     r.remaining() - count * 8 * (joints + 1) > kMaxPadding))
         r.refuse(formatText("%zu waypoints of %zu joints need %zu bytes, the message has %zu",
                             count, joints, count * 8 * (joints + 1), r.remaining()));
       if (r.ok()) m.waypoints.reserve(count);

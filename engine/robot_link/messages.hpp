@@ -44,7 +44,8 @@ struct State {
   std::uint32_t faultCode = 0;
   std::vector<double> positions;   ///< rad (m for linear axes)
   std::vector<double> velocities;  ///< rad/s
-  std::array<double, 7> tcp{0, 0, 0, 0, 0, 0, 1};  ///< x y z (m), qx qy qz qw in the base frame
+  /// The TCP in the robot's base frame: x y z (m), then the rotation as qx qy qz qw.
+  std::array<double, 7> tcp{0, 0, 0, 0, 0, 0, 1};
 };
 
 inline constexpr std::uint8_t kLastChunk = 1;
@@ -113,14 +114,15 @@ MessageType typeOf(const Message& message);
 /// The payload of a message; LimitExceeded when it would be larger than kMaxPayload, InvalidInput
 /// when it breaks the protocol's bounds (joints, texts, waypoints of different lengths).
 Result<std::vector<std::uint8_t>> encodePayload(const Message& message);
-/// Header and payload.
+/// Header and payload, padded to a multiple of `padTo` bytes when that is 16.
 Result<std::vector<std::uint8_t>> encode(const Message& message, std::uint32_t request,
-                                         std::uint16_t version = kProtocolVersion);
+                                         std::uint16_t version = kProtocolVersion,
+                                         std::size_t padTo = 1);
 /// The message of a frame; FormatError naming the message and field when the payload is short,
 /// long, or a count is out of bounds.
 Result<Message> decode(const Frame& frame);
 
-/// The most waypoints of `joints` joints that fit one Move chunk.
+/// The most waypoints of `joints` joints that fit one Move chunk (with room for padding).
 std::size_t maxWaypointsPerChunk(std::size_t joints);
 
 }  // namespace pdk::robot_link

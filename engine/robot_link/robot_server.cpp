@@ -96,9 +96,31 @@ void RobotServer::serve(std::stop_token stop) {
   robot_->halt();
 }
 
+void RobotServer::serveOutgoing(const std::string& host, int port, std::stop_token stop) {
+  while (!stop.stop_requested()) {
+    auto link = TcpLink::connect(host, port, 1.0, stop, "PickingDK at " + host + ":" +
+                                                            std::to_string(port));
+    if (!link) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      continue;
+    }
+    auto session = std::make_shared<Session>();
+    session->link = std::move(*link);
+    log("connected to " + session->link->device());
+    {
+      std::lock_guard lock(mutex_);
+      sessions_.push_back(session);
+    }
+    runSession(session, stop);
+    std::lock_guard lock(mutex_);
+    std::erase(sessions_, session);
+  }
+  robot_->halt();
+}
+
 Status RobotServer::send(Session& session, const Message& message, std::uint32_t request) {
   if (Clock::now().time_since_epoch().count() < session.muteUntil.load()) return {};
-  auto bytes = encode(message, request, options_.version);
+  auto bytes = encode(message, request, options_.version, options_.padTo);
   if (!bytes) return std::unexpected(bytes.error());
   return session.link->sendRaw(*bytes, options_.sendTimeout);
 }
@@ -112,9 +134,10 @@ State RobotServer::state() const {
   }
   s.velocities.resize(s.positions.size(), 0.0);
   if (model_ && s.positions.size() == model_->dof())
-    if (auto tcp = model_->tcpPose(s.positions)) {
-      const Eigen::Quaterniond q(tcp->rotation());
-      s.tcp = {tcp->translation().x(), tcp->translation().y(), tcp->translation().z(),
+    if (auto world = model_->tcpPose(s.positions)) {
+      const Pose tcp = model_->worldFromBase().inverse() * *world;  // a controller's base frame
+      const Eigen::Quaterniond q(tcp.rotation());
+      s.tcp = {tcp.translation().x(), tcp.translation().y(), tcp.translation().z(),
                q.x(), q.y(), q.z(), q.w()};
       s.flags |= kTcpValid;
     }
@@ -313,7 +336,9 @@ void RobotServer::runMotion(std::shared_ptr<Session> session, std::uint32_t requ
     std::lock_guard lock(mutex_);
     moving_ = false;
     halted_ = !result && result.error().code == ErrorCode::Aborted;
-    faultCode_ = !result && result.error().code == ErrorCode::HardwareFault ? kFaultController : 0;
+    faultCode_ = !result && result.error().code == ErrorCode::HardwareFault
+                     ? static_cast<std::uint32_t>(kFaultController)
+                     : 0u;
   }
   if (session->ended) return;
   if (result) {

@@ -37,6 +37,7 @@ struct ServerOptions {
   int stallAtMotion = 0;      ///< sends nothing for stallSeconds (still reads and obeys Stop)
   double stallSeconds = 3.0;
   std::uint16_t version = kProtocolVersion;  ///< the version written in every header sent
+  std::size_t padTo = 1;  ///< 16: pad every message sent to a multiple of 16 bytes
 };
 
 class RobotServer {
@@ -50,6 +51,10 @@ class RobotServer {
   int port() const;
   /// Accepts and serves clients until `stop`; then halts the robot and ends every session.
   void serve(std::stop_token stop);
+  /// The robot program's side of a reverse connection (a URScript program, whose sockets only
+  /// connect out): connects to PickingDK at host:port, serves that one client, and connects
+  /// again whenever the link ends (every 200 ms while nothing listens), until `stop`.
+  void serveOutgoing(const std::string& host, int port, std::stop_token stop);
 
  private:
   struct Session;

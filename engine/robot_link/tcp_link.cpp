@@ -114,7 +114,7 @@ std::unexpected<Error> TcpLink::fail(ErrorCode code, const std::string& what) co
 }
 
 Status TcpLink::send(const Message& message, std::uint32_t request, double timeoutSeconds) {
-  auto bytes = encode(message, request);
+  auto bytes = encode(message, request, kProtocolVersion, padTo_);
   if (!bytes) return fail(bytes.error().code, bytes.error().message);
   return sendRaw(*bytes, timeoutSeconds);
 }

@@ -44,13 +44,19 @@ class TcpLink {
   /// Shuts the socket down (both directions); any blocked receive returns. Safe from any thread.
   void shutdown();
   bool isOpen() const { return open_.load(); }
+  /// 16: every message sent is padded to a multiple of 16 bytes (robot programs on fixed
+  /// 16-byte records); 1: no padding.
+  void setPadding(std::size_t padTo) { padTo_ = padTo; }
   const std::string& device() const { return device_; }
+  /// Names the link anew (before other threads use it).
+  void rename(std::string device) { device_ = std::move(device); }
 
  private:
   std::unexpected<Error> fail(ErrorCode code, const std::string& what) const;
   int fd_ = -1;
   std::string device_;
   std::atomic<bool> open_{true};
+  std::size_t padTo_ = 1;
   std::mutex sendMutex_;
   Framer framer_;
 };

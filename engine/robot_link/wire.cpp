@@ -53,8 +53,10 @@ bool isKnownType(std::uint16_t type) {
 
 Result<std::vector<std::uint8_t>> encodeFrame(MessageType type, std::uint32_t request,
                                               std::span<const std::uint8_t> payload,
-                                              std::uint16_t version) {
-  if (payload.size() > kMaxPayload)
+                                              std::uint16_t version, std::size_t padTo) {
+  const std::size_t padding =
+      padTo > 1 ? std::min(kMaxPadding, (padTo - payload.size() % padTo) % padTo) : 0;
+  if (payload.size() + padding > kMaxPayload)
     return fail(ErrorCode::LimitExceeded,
                 formatText("a %s message of %zu bytes is larger than the robot link's limit of "
                            "%u bytes",
@@ -65,8 +67,9 @@ Result<std::vector<std::uint8_t>> encodeFrame(MessageType type, std::uint32_t re
   store16(out, version);
   store16(out, static_cast<std::uint16_t>(type));
   store32(out, request);
-  store32(out, static_cast<std::uint32_t>(payload.size()));
+  store32(out, static_cast<std::uint32_t>(payload.size() + padding));
   out.insert(out.end(), payload.begin(), payload.end());
+  out.insert(out.end(), padding, 0);
   return out;
 }
 
@@ -189,7 +192,10 @@ void Reader::refuse(std::string problem) {
 }
 Status Reader::finish() const {
   if (error_) return fail(ErrorCode::FormatError, *error_);
-  if (at_ != bytes_.size())
+  const bool padding = bytes_.size() - at_ <= kMaxPadding &&
+                       std::all_of(bytes_.begin() + static_cast<std::ptrdiff_t>(at_), bytes_.end(),
+                                   [](std::uint8_t b) { return b == 0; });
+  if (!padding)
     return fail(ErrorCode::FormatError,
                 formatText("a %s message carries %zu bytes after its last field", message_.c_str(),
                            bytes_.size() - at_));

@@ -8,6 +8,10 @@
 //   8       4     request id: a reply carries the id of its request; 0 for unsolicited messages
 //   12      4     payload length in bytes, at most kMaxPayload
 //
+// A payload may end in up to kMaxPadding zero bytes after its last field (the length counts
+// them): robot programs whose sockets carry fixed 16-byte records (KUKA EthernetKRL) pad every
+// message to a multiple of 16 bytes.
+//
 // The framer takes bytes as they arrive and hands out whole frames; whatever is wrong with the
 // stream (magic, version, type, length) is an error naming the field, never a crash, and the
 // stream is to be closed after it (a length cannot be trusted once one header was wrong).
@@ -31,6 +35,8 @@ inline constexpr std::size_t kHeaderSize = 16;
 inline constexpr std::uint32_t kMaxPayload = 64 * 1024;
 /// The longest text field (names, fault texts).
 inline constexpr std::size_t kMaxText = 1024;
+/// The most zero bytes a payload may carry after its last field.
+inline constexpr std::size_t kMaxPadding = 15;
 /// The most joints a robot may have on this link.
 inline constexpr std::size_t kMaxJoints = 32;
 /// The port robot programs listen on unless configured otherwise.
@@ -70,9 +76,11 @@ struct Frame {
 };
 
 /// Header and payload as bytes; LimitExceeded when the payload is larger than kMaxPayload.
+/// With `padTo` 16, zero bytes are added so that the frame's size is a multiple of 16.
 Result<std::vector<std::uint8_t>> encodeFrame(MessageType type, std::uint32_t request,
                                               std::span<const std::uint8_t> payload,
-                                              std::uint16_t version = kProtocolVersion);
+                                              std::uint16_t version = kProtocolVersion,
+                                              std::size_t padTo = 1);
 
 /// Checks a header: FormatError (magic, type), Unsupported (version), LimitExceeded (length).
 Result<Header> decodeHeader(std::span<const std::uint8_t, kHeaderSize> bytes);
@@ -123,7 +131,7 @@ class Reader {
   bool ok() const { return !error_; }
   /// Fails with `problem` (a field's value is out of range).
   void refuse(std::string problem);
-  /// FormatError: the first problem, or trailing bytes after the last field.
+  /// FormatError: the first problem, or bytes after the last field other than padding.
   Status finish() const;
 
  private:

@@ -20,13 +20,42 @@ Clock::time_point after(double seconds) {
 
 }  // namespace
 
-Result<std::unique_ptr<RobotLinkClient>> RobotLinkClient::open(const std::string& host, int port,
+namespace {
+
+/// Waits at the endpoint for the robot program to connect.
+Result<std::unique_ptr<TcpLink>> accept(const RobotLinkClient::Endpoint& at, double timeout,
+                                        const std::stop_token& stop, const std::string& device) {
+  auto listener = TcpListener::listen(at.host, at.port);
+  if (!listener)
+    return fail(listener.error().code, device + ": " + listener.error().message);
+  const auto deadline = after(timeout);
+  while (true) {
+    if (stop.stop_requested()) return fail(ErrorCode::Aborted, device + ": connect cancelled");
+    auto link = (*listener)->accept(0.05);
+    if (link) {
+      (*link)->rename(device);
+      return std::move(*link);
+    }
+    if (Clock::now() >= deadline)
+      return fail(ErrorCode::Timeout,
+                  formatText("%s: no robot program connected within %.0f ms; start the "
+                             "PickingDK robot program and check that its PickingDK address and "
+                             "port are this machine's and 'port'",
+                             device.c_str(), timeout * 1e3));
+  }
+}
+
+}  // namespace
+
+Result<std::unique_ptr<RobotLinkClient>> RobotLinkClient::open(const Endpoint& at,
                                                                double connectTimeout,
                                                                double responseTimeout,
                                                                std::stop_token stop,
                                                                const std::string& device) {
-  auto link = TcpLink::connect(host, port, connectTimeout, stop, device);
+  auto link = at.listen ? accept(at, connectTimeout, stop, device)
+                        : TcpLink::connect(at.host, at.port, connectTimeout, stop, device);
   if (!link) return std::unexpected(link.error());
+  (*link)->setPadding(at.padTo);
   // Hello is answered before anything else, so it is read here, before the reader thread runs.
   if (auto sent = (*link)->send(Hello{"PickingDK " PDK_VERSION_STRING}, 1, responseTimeout); !sent)
     return std::unexpected(sent.error());

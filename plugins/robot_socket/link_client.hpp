@@ -19,8 +19,16 @@ namespace pdk::plugins {
 
 class RobotLinkClient {
  public:
-  /// Connects and exchanges Hello within the time-outs.
-  static Result<std::unique_ptr<RobotLinkClient>> open(const std::string& host, int port,
+  /// How the link is made.
+  struct Endpoint {
+    std::string host = "127.0.0.1";
+    int port = robot_link::kDefaultPort;
+    bool listen = false;  ///< wait at host:port for the robot program to connect (URScript)
+    std::size_t padTo = 1;  ///< 16: pad every message sent to a multiple of 16 bytes (KRL)
+  };
+  /// Connects (or waits for the robot program to connect) and exchanges Hello within the
+  /// time-outs.
+  static Result<std::unique_ptr<RobotLinkClient>> open(const Endpoint& endpoint,
                                                        double connectTimeout,
                                                        double responseTimeout,
                                                        std::stop_token stop,

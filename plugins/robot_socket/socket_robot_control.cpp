@@ -40,7 +40,23 @@ params::Schema SocketRobotControl::schema() {
           .range(1, 65535)
           .defaults(kDefaultPort)
           .inGroup("Link")
-          .withDoc("TCP port the robot program listens on."),
+          .withDoc("TCP port the robot program listens on (with connection 'listen': the port "
+                   "PickingDK listens on)."),
+      choice("connection", {"connect", "listen"})
+          .withLabel("Connection")
+          .defaults("connect")
+          .inGroup("Link")
+          .withDoc("'connect': PickingDK connects to the robot program at host:port (KUKA "
+                   "EthernetKRL, robot-sim). 'listen': PickingDK listens at host:port, loopback "
+                   "by default, and the robot program connects to it (URScript, whose sockets "
+                   "only connect out); give host this machine's address on the robot's network."),
+      boolean("pad_to_16")
+          .withLabel("Pad to 16 bytes")
+          .defaults(false)
+          .inGroup("Link")
+          .isAdvanced()
+          .withDoc("Pad every message to a multiple of 16 bytes, for robot programs whose "
+                   "sockets carry fixed 16-byte records (the KUKA EthernetKRL program)."),
       real("connect_timeout")
           .withLabel("Connect time-out")
           .withUnit("ms")
@@ -82,6 +98,8 @@ Status SocketRobotControl::configure(const nlohmann::json& p, const ServiceConte
   log_ = context.log;
   host_ = p.at("host").get<std::string>();
   port_ = p.at("port").get<int>();
+  listen_ = p.at("connection").get<std::string>() == "listen";
+  padTo_ = p.at("pad_to_16").get<bool>() ? 16 : 1;
   connectTimeout_ = p.at("connect_timeout").get<double>() * 1e-3;
   responseTimeout_ = p.at("response_timeout").get<double>() * 1e-3;
   stateTimeout_ = p.at("state_timeout").get<double>() * 1e-3;
@@ -95,8 +113,8 @@ std::string SocketRobotControl::where() const {
 
 Status SocketRobotControl::connect(std::stop_token stop) {
   disconnect();
-  auto opened =
-      RobotLinkClient::open(host_, port_, connectTimeout_, responseTimeout_, stop, where());
+  auto opened = RobotLinkClient::open({host_, port_, listen_, padTo_}, connectTimeout_,
+                                      responseTimeout_, stop, where());
   if (!opened) return std::unexpected(opened.error());
   std::shared_ptr<RobotLinkClient> client = std::move(*opened);
   const auto& joints = client->hello().jointNames;

@@ -52,6 +52,8 @@ class SocketRobotControl : public RobotControl {
 
   std::string host_ = "127.0.0.1";
   int port_ = robot_link::kDefaultPort;
+  bool listen_ = false;
+  std::size_t padTo_ = 1;
   double connectTimeout_ = 1.0;
   double responseTimeout_ = 0.5;
   double stateTimeout_ = 0.5;

@@ -27,6 +27,7 @@ class RobotSim {
                                          std::string& problem) {
     std::vector<std::string> args = {PDK_CLI, "robot-sim", "--plugin-dir", PDK_BUILD_PLUGIN_DIR,
                                       "--cell", cell, "--host", "127.0.0.1", "--port", "0"};
+    // "listening on" (a port of its own) or "connecting to" (--connect-to HOST:PORT).
     args.insert(args.end(), extra.begin(), extra.end());
     int out[2];
     if (::pipe(out) != 0) {
@@ -63,7 +64,9 @@ class RobotSim {
     }
     ::close(out[0]);  // later lines go nowhere; robot-sim logs to stderr
     const auto colon = line.rfind(':');
-    if (line.find("listening on") == std::string::npos || colon == std::string::npos) {
+    if ((line.find("listening on") == std::string::npos &&
+         line.find("connecting to") == std::string::npos) ||
+        colon == std::string::npos) {
       problem = "pdk robot-sim did not start (its output: '" + line + "')";
       return nullptr;
     }

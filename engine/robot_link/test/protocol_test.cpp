@@ -152,11 +152,12 @@ TEST(RobotLinkProtocol, ATruncatedPayloadNamesTheMessageAndField) {
 
 TEST(RobotLinkProtocol, TrailingBytesAndInconsistentCountsAreRefused) {
   auto payload = *encodePayload(sampleMove(4));
-  payload.push_back(0);
+  payload.push_back(1);
   auto decoded = decode(Frame{{kProtocolVersion, MessageType::Move, 1, 0}, payload});
   ASSERT_FALSE(decoded);
   EXPECT_EQ(decoded.error().code, ErrorCode::FormatError);
-  EXPECT_NE(decoded.error().message.find("waypoints"), std::string::npos) << decoded.error().message;
+  EXPECT_NE(decoded.error().message.find("after its last field"), std::string::npos)
+      << decoded.error().message;
 
   // A count that promises more waypoints than the message carries allocates nothing.
   auto big = *encodePayload(sampleMove(2));
@@ -178,6 +179,40 @@ TEST(RobotLinkProtocol, TrailingBytesAndInconsistentCountsAreRefused) {
   decoded = decode(Frame{{kProtocolVersion, MessageType::State, 1, 0}, w.bytes()});
   ASSERT_FALSE(decoded);
   EXPECT_NE(decoded.error().message.find("joints"), std::string::npos) << decoded.error().message;
+}
+
+TEST(RobotLinkProtocol, PaddingTo16ByteRecordsIsAcceptedAndNothingElseAfterTheLastField) {
+  for (const Message& m : std::vector<Message>{sampleMove(3), Hello{"abc"}, MotionDone{1, 2, {3}},
+                                               Ack{}, State{}}) {
+    auto padded = encode(m, 5, kProtocolVersion, 16);
+    ASSERT_TRUE(padded);
+    EXPECT_EQ(padded->size() % 16, 0u) << toString(typeOf(m));
+    Framer framer;
+    framer.append(*padded);
+    auto frame = framer.next();
+    ASSERT_TRUE(frame && *frame);
+    auto decoded = decode(**frame);
+    ASSERT_TRUE(decoded) << decoded.error().describe();
+    EXPECT_EQ(typeOf(*decoded), typeOf(m));
+  }
+  EXPECT_EQ(std::get<Move>(*decode(Frame{{kProtocolVersion, MessageType::Move, 1, 0},
+                                          [] {
+                                            auto p = *encodePayload(sampleMove(3));
+                                            p.resize(p.size() + kMaxPadding, 0);
+                                            return p;
+                                          }()}))
+                .waypoints.size(),
+            3u);
+  // More zeros than padding can be, or a byte that is not zero, is refused.
+  auto payload = *encodePayload(Hello{"abc"});
+  payload.resize(payload.size() + kMaxPadding + 1, 0);
+  auto decoded = decode(Frame{{kProtocolVersion, MessageType::Hello, 1, 0}, payload});
+  ASSERT_FALSE(decoded);
+  EXPECT_NE(decoded.error().message.find("after its last field"), std::string::npos)
+      << decoded.error().message;
+  payload = *encodePayload(Hello{"abc"});
+  payload.insert(payload.end(), {0, 0, 7});
+  EXPECT_FALSE(decode(Frame{{kProtocolVersion, MessageType::Hello, 1, 0}, payload}));
 }
 
 TEST(RobotLinkProtocol, OversizedMessagesAreRefusedOnBothSides) {

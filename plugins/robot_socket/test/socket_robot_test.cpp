@@ -164,14 +164,19 @@ TEST_F(SocketRobot, MovesStreamsItsStateAndSwitchesOutputsAndReadsInputs) {
     if (s.flags & robot_link::kMoving) ++moving;
   EXPECT_GT(moving, 5u) << "the watcher saw the robot move";
 
-  // The state carries the TCP of the robot's joints.
+  // The state carries the TCP of the robot's joints, in the robot's base frame.
   auto state = robot_->robotState();
   ASSERT_TRUE(state) << state.error().describe();
   ASSERT_TRUE(state->flags & robot_link::kTcpValid);
-  const auto tcp = harness_->context().robot->tcpPose(state->positions);
-  ASSERT_TRUE(tcp);
-  EXPECT_NEAR(state->tcp[0], tcp->translation().x(), 1e-9);
-  EXPECT_NEAR(state->tcp[2], tcp->translation().z(), 1e-9);
+  const auto& model = *harness_->context().robot;
+  const auto world = model.tcpPose(state->positions);
+  ASSERT_TRUE(world);
+  const Pose tcp = model.worldFromBase().inverse() * *world;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(state->tcp[i], tcp.translation()[i], 1e-9);
+  const Eigen::Quaterniond q(tcp.rotation());
+  EXPECT_NEAR(std::abs(q.dot(Eigen::Quaterniond(state->tcp[6], state->tcp[3], state->tcp[4],
+                                                state->tcp[5]))),
+              1.0, 1e-9);
 
   EXPECT_TRUE(robot_->setOutput("bin_vibrator", true));
   auto unknown = robot_->setOutput("coffee_machine", true);
@@ -294,6 +299,62 @@ TEST(SocketRobotLink, ARobotOfAnotherProtocolVersionIsUnsupportedNamingBoth) {
   EXPECT_NE(connected.error().message.find("version 2"), std::string::npos)
       << connected.error().message;
   EXPECT_NE(connected.error().message.find("version 1"), std::string::npos);
+}
+
+TEST(SocketRobotLink, WithConnectionListenTheRobotProgramConnectsOutToPickingDK) {
+  test_suite::Harness harness(demoCell());
+  ASSERT_TRUE(harness.ok()) << harness.problem();
+  const int port = unusedPort();
+  auto robot = harness.create<RobotControl>(
+      "SocketRobotControl",
+      {{"connection", "listen"}, {"port", port}, {"connect_timeout", 300.0}});
+  ASSERT_TRUE(robot) << robot.error().describe();
+  // Nobody connects: a time-out naming what to check.
+  auto alone = (*robot)->connect({});
+  ASSERT_FALSE(alone);
+  EXPECT_EQ(alone.error().code, ErrorCode::Timeout) << alone.error().describe();
+  EXPECT_NE(alone.error().message.find("no robot program connected"), std::string::npos)
+      << alone.error().message;
+
+  std::string problem;
+  auto sim = RobotSim::start(kDemoCell, {"--connect-to", "127.0.0.1:" + std::to_string(port)},
+                             problem);
+  ASSERT_TRUE(sim) << problem;
+  auto patient = harness.create<RobotControl>(
+      "SocketRobotControl",
+      {{"connection", "listen"}, {"port", port}, {"connect_timeout", 20000.0}});
+  ASSERT_TRUE(patient);
+  auto connected = (*patient)->connect({});
+  ASSERT_TRUE(connected) << connected.error().describe();
+  auto q = (*patient)->jointState();
+  ASSERT_TRUE(q) << q.error().describe();
+  auto q1 = q->positions;
+  q1[1] += 0.05;
+  auto moved = (*patient)->execute(
+      test_suite::smoothMotion(harness.context().robot->jointNames(), q->positions, q1, 0.3), {});
+  ASSERT_TRUE(moved) << moved.error().describe();
+  EXPECT_NEAR(moved->finalState.positions[1], q1[1], 1e-6);
+}
+
+TEST(SocketRobotLink, MessagesPaddedTo16ByteRecordsFlowBothWays) {
+  test_suite::Harness harness(demoCell());
+  ASSERT_TRUE(harness.ok()) << harness.problem();
+  std::string problem;
+  auto sim = RobotSim::start(kDemoCell, {"--pad-to-16"}, problem);
+  ASSERT_TRUE(sim) << problem;
+  auto robot = harness.create<RobotControl>("SocketRobotControl",
+                                            {{"port", sim->port()}, {"pad_to_16", true}});
+  ASSERT_TRUE(robot);
+  ASSERT_TRUE((*robot)->connect({}));
+  auto q = (*robot)->jointState();
+  ASSERT_TRUE(q) << q.error().describe();
+  auto q1 = q->positions;
+  q1[0] -= 0.05;
+  auto moved = (*robot)->execute(
+      test_suite::smoothMotion(harness.context().robot->jointNames(), q->positions, q1, 0.3), {});
+  ASSERT_TRUE(moved) << moved.error().describe();
+  EXPECT_NEAR(moved->finalState.positions[0], q1[0], 1e-6);
+  EXPECT_TRUE((*robot)->setOutput("bin_vibrator", false));
 }
 
 namespace {
