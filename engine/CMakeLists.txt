@@ -34,6 +34,7 @@ add_library(pdk_engine SHARED
   pipeline/events.cpp
   pipeline/reports.cpp
   pipeline/runner.cpp
+  pipeline/step_planning.cpp
   pipeline/pick_truth.cpp
   checks/cell_check.cpp
   checks/file_check.cpp
@@ -47,6 +48,7 @@ add_library(pdk_engine SHARED
   archive/archive_scan.cpp
   archive/archive_reader.cpp
   archive/archive_writer.cpp
+  archive/script_trust.cpp
 )
 add_library(PickingDK::engine ALIAS pdk_engine)
 set_target_properties(pdk_engine PROPERTIES

@@ -1,5 +1,6 @@
 // runner.hpp first: it declares a method named emit, which Qt's `emit` macro would erase.
 #include "engine/pipeline/runner.hpp"
+#include "engine/archive/script_trust.hpp"
 
 #include "monitor/engine_session.hpp"
 
@@ -101,6 +102,13 @@ Status EngineSession::open(const std::filesystem::path& file, const SessionOptio
                 "the cell is running; stop it before opening another archive");
   auto loaded = archive::openArchive(file);
   if (!loaded) return std::unexpected(loaded.error());
+  // Its pipeline.json would run instead of the script the archive means: refused, with the way
+  // to run it (the monitor has no trust dialog yet).
+  if (const auto sha = archive::scriptSha256(loaded->manifest))
+    return fail(ErrorCode::Unsupported,
+                file.string() + " holds a pipeline script, pipeline.py (SHA-256 " + *sha +
+                    "), which the monitor does not run. Read it (pdk unpack), then run it "
+                    "headless: pdk run " + file.string() + " --trust-script " + *sha);
   auto& spec = loaded->pipeline;
   if (options.speedOverride) spec.cycle.speedOverride = *options.speedOverride;
   if (options.seed) spec.cycle.seed = *options.seed;

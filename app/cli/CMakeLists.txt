@@ -9,6 +9,7 @@ add_executable(pdk
   cmd_pack.cpp
   cmd_unpack.cpp
   cmd_run.cpp
+  script_run.cpp
   cmd_dataset.cpp
   cmd_eval.cpp
   cmd_localize.cpp

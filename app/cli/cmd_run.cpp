@@ -1,11 +1,14 @@
 // `pdk run ARCHIVE [--cycles N] [--report FILE] [--record DIR]`: runs an archive headless.
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
 #include "app/cli/cli_common.hpp"
+#include "app/cli/script_run.hpp"
 #include "engine/archive/archive.hpp"
+#include "engine/archive/script_trust.hpp"
 #include "engine/checks/cell_check.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/run_recorder.hpp"
@@ -24,6 +27,7 @@ struct RunOptions {
   bool verbose = false;
   bool noCheck = false;
   std::string record;  ///< --record DIR: frames and events for offline replay
+  std::optional<std::string> trustScript;  ///< --trust-script SHA256: run the archive's pipeline.py
 };
 
 std::string fixed(double v, int digits = 2) {
@@ -63,7 +67,23 @@ void printSummary(const pipeline::RunReport& run) {
             << "         ended: " << run.endReason << "\n";
 }
 
-void run(const RunOptions& o, const CommonOptions& common) {
+/// An archive with a pipeline script runs it, once trusted (its own process); 0 when it ran well.
+int runScript(const RunOptions& o, const CommonOptions& common,
+              const archive::LoadedArchive& loaded) {
+  orThrow(archive::checkScriptTrusted(loaded.manifest, o.archive, o.trustScript,
+                                      "pass --trust-script "));
+  if (!o.report.empty() || !o.record.empty() || o.speed)
+    throw CommandError{{ErrorCode::Unsupported,
+                        "--report, --record and --speed are for pipeline.json runs; " + o.archive +
+                            "'s pipeline.py drives the cell itself"}};
+  if (!common.quiet)
+    std::cout << "running the pipeline script of " << o.archive << " (pipeline.py, SHA-256 "
+              << *archive::scriptSha256(loaded.manifest) << ")\n";
+  return runPipelineScript({o.archive, *o.trustScript, o.cycles, o.seed, common.pluginDirs,
+                            o.verbose});
+}
+
+int run(const RunOptions& o, const CommonOptions& common) {
   // Refuse a report that cannot be written before the run, not after it.
   if (!o.report.empty()) {
     const auto folder = std::filesystem::path(o.report).parent_path();
@@ -86,6 +106,7 @@ void run(const RunOptions& o, const CommonOptions& common) {
                               all}};
     }
   }
+  if (archive::scriptSha256(loaded.manifest) || o.trustScript) return runScript(o, common, loaded);
   auto spec = loaded.pipeline;
   if (o.seed) spec.cycle.seed = *o.seed;
   if (o.speed) spec.cycle.speedOverride = *o.speed;
@@ -131,6 +152,7 @@ void run(const RunOptions& o, const CommonOptions& common) {
   }
   if (runner.state() == pipeline::CycleState::Faulted)
     throw CommandError{{ErrorCode::HardwareFault, "the run faulted: " + report.endReason}};
+  return 0;
 }
 
 }  // namespace
@@ -150,7 +172,16 @@ void addRunCommand(CLI::App& app, CommonOptions& common) {
   cmd->add_option("--record", o->record,
                   "Record every frame (DIR/frames/) and event (DIR/events.jsonl) for offline replay "
                   "with ReplayCapture");
-  cmd->callback([o, &common] { run(*o, common); });
+  cmd->add_option("--trust-script", o->trustScript,
+                  "Run the archive's pipeline script (pipeline.py), trusting the script of this "
+                  "SHA-256 (pdk validate prints it)");
+  cmd->callback([o, &common] {
+    // A pipeline script's own exit status (it printed why); the archive's folder is gone by now.
+    if (const int status = run(*o, common); status != 0) {
+      std::cout.flush();
+      std::exit(status);
+    }
+  });
 }
 
 }  // namespace pdk::cli

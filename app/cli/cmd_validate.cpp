@@ -7,6 +7,7 @@
 #include "app/cli/cli_common.hpp"
 #include "engine/archive/archive.hpp"
 #include "engine/archive/requirements.hpp"
+#include "engine/archive/script_trust.hpp"
 #include "engine/checks/cell_check.hpp"
 #include "engine/pipeline/validation.hpp"
 
@@ -46,6 +47,11 @@ void addValidateCommand(CLI::App& app, CommonOptions& options) {
     }
     std::cout << "ok: " << *archive << " (" << loaded.entryCount << " entries, cell "
               << loaded.cell.name << ", pipeline " << loaded.pipeline.name << ")\n";
+    // Code in an archive is said, whatever else is fine.
+    if (const auto sha = archive::scriptSha256(loaded.manifest))
+      std::cout << "code: " << *archive << " holds a pipeline script, pipeline.py (SHA-256 "
+                << *sha << "); pdk run runs it, not pipeline.json's cycle, and only with "
+                << "--trust-script " << *sha << "\n";
   });
 }
 

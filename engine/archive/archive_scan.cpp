@@ -15,6 +15,7 @@
 #include <zip.h>
 
 #include "engine/archive/entry_rules.hpp"
+#include "engine/archive/script_trust.hpp"
 #include "engine/archive/sha256.hpp"
 #include "engine/cell/cell_json.hpp"
 
@@ -133,7 +134,9 @@ Result<std::string> streamEntry(zip_t* za, const Entry& e, EntrySink* sink, std:
 
   auto checkHead = [&]() -> Status {
     headChecked = true;
-    if (auto kind = executableContentKind(head))
+    // The pipeline script may start with '#!'; binary code is refused there too.
+    const bool script = e.name == kScriptEntry && head.size() >= 2 && head[0] == '#' && head[1] == '!';
+    if (auto kind = executableContentKind(head); kind && !script)
       return entryFail(ErrorCode::InvalidInput, e.name,
                        "is " + *kind +
                            " by its content; an archive holds data only, never executable "
@@ -260,7 +263,9 @@ Result<std::vector<Entry>> checkDirectory(zip_t* za, const std::string& label,
       continue;
     }
 
-    if (auto kind = executableNameKind(name))
+    // pipeline.py at the root is the pipeline script: code, run only when the user trusts it
+    // (script_trust.hpp). Code anywhere else is refused.
+    if (auto kind = executableNameKind(name); kind && name != kScriptEntry)
       return entryFail(ErrorCode::InvalidInput, name,
                        "is " + *kind +
                            " by its name; an archive holds data only, never executable code: "

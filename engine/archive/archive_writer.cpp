@@ -9,6 +9,7 @@
 #include "engine/archive/archive_scan.hpp"
 #include "engine/archive/entry_rules.hpp"
 #include "engine/archive/requirements.hpp"
+#include "engine/archive/script_trust.hpp"
 #include "engine/archive/sha256.hpp"
 #include "engine/cell/cell_json.hpp"
 #include "engine/version.hpp"
@@ -130,9 +131,11 @@ Status writeArchive(const fs::path& file, const ArchiveContents& contents,
                   "data file '" + name +
                       "' has the name of a fixed archive entry; pass the cell "
                       "and the pipeline as such");
-    if (auto kind = executableNameKind(name))
+    if (auto kind = executableNameKind(name); kind && name != kScriptEntry)
       return fail(ErrorCode::InvalidInput, "data file '" + name + "' is " + *kind +
-                                               " by its name; an archive holds data only");
+                                               " by its name; an archive holds data only (and "
+                                               "its pipeline script as " +
+                                               std::string(kScriptEntry) + " at the root)");
     if (auto [it, fresh] = lowerNames.emplace(lower(name), name); !fresh)
       return fail(ErrorCode::DuplicateName,
                   "data files '" + it->second + "' and '" + name + "' differ only in letter case");
@@ -237,6 +240,10 @@ Status packDirectory(const fs::path& dir, const fs::path& outFile, const plugin:
   for (const auto& top : fs::directory_iterator(dir, ec)) {
     const auto name = top.path().filename().string();
     if (isFixedEntry(name) && top.is_regular_file()) continue;
+    if (name == kScriptEntry && top.is_regular_file() && !top.is_symlink()) {
+      contents.files[name] = top.path();  // the pipeline script (script_trust.hpp)
+      continue;
+    }
     if (top.is_symlink())
       return fail(ErrorCode::InvalidInput, "'" + top.path().string() +
                                                "' is a symbolic link: an archive holds regular "
@@ -264,7 +271,8 @@ Status packDirectory(const fs::path& dir, const fs::path& outFile, const plugin:
     return fail(ErrorCode::InvalidInput,
                 "'" + top.path().string() +
                     "' does not belong in a pipeline folder: only cell.json, pipeline.json, "
-                    "models/ and frames/ are packed; move it elsewhere");
+                    "pipeline.py (a pipeline script), models/ and frames/ are packed; move it "
+                    "elsewhere");
   }
   if (ec)
     return fail(ErrorCode::InvalidInput, "cannot list '" + dir.string() + "': " + ec.message());

@@ -71,5 +71,6 @@ void bindArchive(py::module_& m);
 void bindRunner(py::module_& m);
 void bindStudies(py::module_& m);
 void bindPythonServices(py::module_& m);
+void bindScript(py::module_& m);
 
 }  // namespace pdk::python

@@ -4,6 +4,7 @@
 #include "engine/version.hpp"
 #include "python/src/convert.hpp"
 #include "python/src/handles.hpp"
+#include "python/src/script_cell.hpp"
 
 PYBIND11_MODULE(pickingdk, m) {
   m.doc() = "PickingDK from Python: plugins, services, frames as numpy arrays, archives, the "
@@ -18,4 +19,6 @@ PYBIND11_MODULE(pickingdk, m) {
   pdk::python::bindRunner(m);
   pdk::python::bindStudies(m);
   pdk::python::bindPythonServices(m);
+  pdk::python::bindScriptCell(m);
+  pdk::python::bindScript(m);
 }

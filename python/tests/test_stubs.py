@@ -37,7 +37,8 @@ def test_the_stubs_name_every_public_function_and_class():
 
 def test_the_stubs_name_every_member_of_the_classes():
     _, members = _stub_names()
-    for name in ("Frame", "Archive", "Service", "Runner"):
+    for name in ("Frame", "Archive", "Service", "Runner", "Step", "ScriptCell", "Localization",
+                 "Grasping", "Capture3D"):
         assert members[name] - {"__init__"} == _public(getattr(pickingdk, name)), name
     assert members["_Studies"] == _public(pickingdk.studies)
     for name, cls in pickingdk.error_classes.items():

@@ -9,6 +9,7 @@
 #include "engine/archive/entry_rules.hpp"
 #include "engine/archive/manifest.hpp"
 #include "engine/archive/requirements.hpp"
+#include "engine/archive/script_trust.hpp"
 #include "engine/archive/sha256.hpp"
 #include "engine/archive/test/archive_fixtures.hpp"
 #include "engine/cell/cell_json.hpp"
@@ -433,6 +434,63 @@ TEST(PackDirectory, PacksAnotherPipelineFileWithTheFolder) {
   test::writeBytes(dir / "bad.json", "{");
   EXPECT_FALSE(packDirectory(dir / "src", dir / "q.pdk", nullptr, {}, dir / "bad.json"));
   EXPECT_FALSE(fs::exists(dir / "q.pdk"));
+}
+
+TEST(PackDirectory, PacksAPipelineScriptAtTheRootOnly) {
+  TempDir dir;
+  makePipelineFolder(dir / "src");
+  const std::string script = "#!/usr/bin/env python3\ndef run(cell, cycles):\n    pass\n";
+  test::writeBytes(dir / "src/pipeline.py", script);
+  ASSERT_TRUE(packDirectory(dir / "src", dir / "p.pdk"));
+  auto data = readArchive(dir / "p.pdk");
+  ASSERT_TRUE(data) << data.error().describe();
+  EXPECT_EQ(data->dataFiles.at("pipeline.py"), bytesOf(script));
+  EXPECT_EQ(scriptSha256(data->manifest), sha256Hex(script));
+  auto loaded = openArchive(dir / "p.pdk");
+  ASSERT_TRUE(loaded) << loaded.error().describe();
+  EXPECT_EQ(test::readBytes(loaded->dataDir / "pipeline.py"), script);
+  EXPECT_FALSE(scriptSha256(readArchive(dir / "p.pdk")->manifest) == std::nullopt);
+
+  // Code anywhere else stays refused, also under the script's name.
+  fs::remove(dir / "src/pipeline.py");
+  test::writeBytes(dir / "src/models/pipeline.py", script);
+  auto status = packDirectory(dir / "src", dir / "q.pdk");
+  ASSERT_FALSE(status);
+  EXPECT_NE(status.error().message.find("'models/pipeline.py' is Python code"), std::string::npos);
+  fs::remove(dir / "src/models/pipeline.py");
+  ASSERT_TRUE(packDirectory(dir / "src", dir / "r.pdk"));
+  EXPECT_EQ(scriptSha256(readArchive(dir / "r.pdk")->manifest), std::nullopt);
+}
+
+TEST(ScriptTrust, RunsOnlyTheTrustedScript) {
+  Manifest manifest;
+  manifest.entries["pipeline.py"] = sha256Hex(std::string("print(1)\n"));
+  const std::string sha = manifest.entries["pipeline.py"];
+  const std::string how = "pass --trust-script ";
+
+  auto refused = checkScriptTrusted(manifest, "cell.pdk", std::nullopt, how);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().code, ErrorCode::InvalidInput);
+  for (const auto& part : {"cell.pdk holds a pipeline script, pipeline.py (SHA-256 " + sha + ")",
+                           "pass --trust-script " + sha})
+    EXPECT_NE(refused.error().message.find(part), std::string::npos) << refused.error().message;
+
+  const std::string other(64, 'a');
+  auto changed = checkScriptTrusted(manifest, "cell.pdk", other, how);
+  ASSERT_FALSE(changed);
+  EXPECT_EQ(changed.error().code, ErrorCode::InvalidParameter);
+  EXPECT_NE(changed.error().message.find("has SHA-256 " + sha + ", not the trusted " + other),
+            std::string::npos);
+
+  std::string upper = sha;
+  for (auto& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  EXPECT_TRUE(checkScriptTrusted(manifest, "cell.pdk", upper, how));
+
+  Manifest none;
+  EXPECT_TRUE(checkScriptTrusted(none, "plain.pdk", std::nullopt, how));
+  auto nothing = checkScriptTrusted(none, "plain.pdk", sha, how);
+  ASSERT_FALSE(nothing);
+  EXPECT_NE(nothing.error().message.find("holds no pipeline script"), std::string::npos);
 }
 
 TEST(PackDirectory, RejectsWhatDoesNotBelong) {
