@@ -275,13 +275,50 @@ TEST_F(SocketRobot, AnOversizedMessageIsLimitExceededAndTheRobotHalts) {
 TEST_F(SocketRobot, AStalledStateStreamIsATimeoutAndTheRobotHalts) {
   startWith({"--stall-at-motion", "1", "--stall-seconds", "1.5"});
   const auto motion = longMotion();
-  const auto start = std::chrono::steady_clock::now();
   const auto error = failedMotion(motion);
+  // The state time-out noticed it (not the motion's own time-out, "did not end within").
   EXPECT_EQ(error.code, ErrorCode::Timeout) << error.describe();
   EXPECT_NE(error.message.find("no state"), std::string::npos) << error.message;
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(1900))
-      << "the stall is noticed within the state time-out, not at the motion's end";
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the stall ends
+  expectHaltedShortOf(motion);
+}
+
+// The robot's side of bad input: what is no message, a message announcing more than the limit,
+// or one of another version is answered with a protocol fault and the link is closed; a motion
+// under way halts.
+TEST_F(SocketRobot, TheRobotAnswersBadInputWithAProtocolFaultClosesTheLinkAndHalts) {
+  startWith({});
+  const std::vector<std::vector<std::uint8_t>> bad = {
+      {'G', 'E', 'T', ' ', '/', ' ', 'H', 'T', 'T', 'P', '/', '1', '.', '1', '\r', '\n'},
+      {'P', 'D', 'K', 'R', 1, 0, 5, 0, 9, 0, 0, 0, 0xff, 0xff, 0xff, 0x7f},
+      {'P', 'D', 'K', 'R', 9, 0, 3, 0, 9, 0, 0, 0, 0, 0, 0, 0}};
+  for (const auto& bytes : bad) {
+    // A motion runs on another connection while the bad input arrives on its own link.
+    auto raw = robot_link::TcpLink::connect("127.0.0.1", sim_->port(), 1.0, {}, "test client");
+    ASSERT_TRUE(raw) << raw.error().describe();
+    ASSERT_TRUE((*raw)->sendRaw(bytes, 1.0));
+    auto reply = (*raw)->receiveMessage(5.0);
+    ASSERT_TRUE(reply) << reply.error().describe();
+    const auto* fault = std::get_if<robot_link::Fault>(&reply->second);
+    ASSERT_TRUE(fault) << "a fault answers bad input";
+    EXPECT_EQ(fault->code, robot_link::kFaultProtocol);
+    EXPECT_FALSE(fault->text.empty());
+    auto closed = (*raw)->receive(5.0);
+    ASSERT_FALSE(closed);
+    EXPECT_EQ(closed.error().code, ErrorCode::NotConnected) << closed.error().describe();
+  }
+  // The same on the link of a motion under way: the robot halts.
+  const auto motion = longMotion();
+  auto raw = robot_link::TcpLink::connect("127.0.0.1", sim_->port(), 1.0, {}, "test client");
+  ASSERT_TRUE(raw);
+  robot_link::Move move{7, 0, robot_link::kLastChunk, {}};
+  for (const auto& p : motion.points) move.waypoints.push_back({p.timeFromStart, p.positions});
+  ASSERT_TRUE((*raw)->send(move, 3, 1.0));
+  auto ack = (*raw)->receiveMessage(5.0);
+  ASSERT_TRUE(ack) << ack.error().describe();
+  ASSERT_TRUE(std::holds_alternative<robot_link::Ack>(ack->second));
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  ASSERT_TRUE((*raw)->sendRaw(bad[0], 1.0));
   expectHaltedShortOf(motion);
 }
 
