@@ -52,3 +52,7 @@ add_custom_command(
 add_custom_target(pdk_ur10_ring_archive ALL DEPENDS ${PDK_UR10_RING_ARCHIVE})
 install(FILES ${PDK_DEMO_ARCHIVE} ${PDK_DEMO_GROUND_TRUTH_ARCHIVE} ${PDK_UR10_RING_ARCHIVE}
         DESTINATION ${CMAKE_INSTALL_DATADIR}/pickingdk/cells COMPONENT data)
+# The robot programs of the robot link (SocketRobotControl): URScript and KRL, copied to the
+# robot controller by hand (docs/devices.md).
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/robot_programs/
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/pickingdk/robot_programs COMPONENT data)
