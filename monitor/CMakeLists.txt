@@ -16,6 +16,8 @@ add_library(pdk_monitor_core STATIC
   params_editor.cpp
   replay_session.cpp
   replay_panel.cpp
+  script_trust_dialog.cpp
+  script_process.cpp
   monitor_window.cpp)
 set_target_properties(pdk_monitor_core PROPERTIES AUTOMOC ON)
 target_link_libraries(pdk_monitor_core PUBLIC pdk_engine pdk_io pdk_gui_view Qt6::Widgets Qt6::Concurrent)

@@ -102,13 +102,14 @@ Status EngineSession::open(const std::filesystem::path& file, const SessionOptio
                 "the cell is running; stop it before opening another archive");
   auto loaded = archive::openArchive(file);
   if (!loaded) return std::unexpected(loaded.error());
-  // Its pipeline.json would run instead of the script the archive means: refused, with the way
-  // to run it (the monitor has no trust dialog yet).
+  // Its pipeline.json would run instead of the script the archive means: refused. The window
+  // asks whether to trust the script and runs it in its own process (MonitorWindow::openScript).
   if (const auto sha = archive::scriptSha256(loaded->manifest))
     return fail(ErrorCode::Unsupported,
                 file.string() + " holds a pipeline script, pipeline.py (SHA-256 " + *sha +
-                    "), which the monitor does not run. Read it (pdk unpack), then run it "
-                    "headless: pdk run " + file.string() + " --trust-script " + *sha);
+                    "), which the engine session does not run: open it in the monitor window, "
+                    "which shows the script to trust, or run it with pdk run " + file.string() +
+                    " --trust-script " + *sha);
   auto& spec = loaded->pipeline;
   if (options.speedOverride) spec.cycle.speedOverride = *options.speedOverride;
   if (options.seed) spec.cycle.seed = *options.seed;

@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
 #include <QFileDialog>
@@ -9,6 +10,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSlider>
 #include <QSplitter>
@@ -17,11 +19,15 @@
 #include <QVBoxLayout>
 
 #include "app/view/cell_scene.hpp"
+#include "engine/archive/archive.hpp"
+#include "engine/archive/script_trust.hpp"
 #include "app/view/scene_view.hpp"
 #include "monitor/event_log_panel.hpp"
 #include "monitor/frame_image.hpp"
 #include "monitor/replay_panel.hpp"
 #include "monitor/replay_session.hpp"
+#include "monitor/script_process.hpp"
+#include "monitor/script_trust_dialog.hpp"
 #include "monitor/statistics_panel.hpp"
 #include "monitor/twin_controller.hpp"
 
@@ -45,6 +51,17 @@ MonitorWindow::MonitorWindow(std::shared_ptr<const plugin::Registry> registry, Q
   session_ = std::make_unique<EngineSession>(registry_);
   replaySession_ = std::make_shared<ReplaySession>(registry_);
   buildUi();
+  script_ = new ScriptProcess(this);
+  connect(script_, &ScriptProcess::line, this, [this](const QString& text) {
+    scriptOutput_.append(text);
+    if (scriptLog_) scriptLog_->appendPlainText(text);
+  });
+  connect(script_, &ScriptProcess::finished, this, [this](int code) {
+    message(code == 0 ? tr("The pipeline script ended")
+                      : tr("The pipeline script stopped (exit code %1): see the Script tab").arg(code),
+            code != 0);
+  });
+  connect(script_, &ScriptProcess::failed, this, [this](const QString& why) { message(why, true); });
 
   connect(session_.get(), &EngineSession::engineEvent, &model_, &MonitorModel::onEvent);
   connect(session_.get(), &EngineSession::engineEvent, twin_, &TwinController::onEvent);
@@ -261,6 +278,13 @@ QWidget* MonitorWindow::buildFaultBanner() {
 
 Status MonitorWindow::openArchive(const std::filesystem::path& archive,
                                   const SessionOptions& options) {
+  // Code in an archive runs only once trusted: the script and its hash are shown first.
+  if (auto peek = archive::readArchive(archive); peek) {
+    if (const auto sha = archive::scriptSha256(peek->manifest)) {
+      const auto& bytes = peek->dataFiles.at(std::string(archive::kScriptEntry));
+      return openScript(archive, std::string(bytes.begin(), bytes.end()), *sha);
+    }
+  }
   twin_->setSimulation(nullptr);
   if (auto status = session_->open(archive, options); !status) {
     message(tr("Cannot open '%1': %2")
@@ -291,6 +315,41 @@ Status MonitorWindow::openArchive(const std::filesystem::path& archive,
   setWindowTitle(tr("PickingDK Monitor - %1").arg(QString::fromStdString(loaded->pipeline.name)));
   message(tr("Loading the pipeline ..."));
   updateControls();
+  return {};
+}
+
+Status MonitorWindow::openScript(const std::filesystem::path& archive, const std::string& script,
+                                 const std::string& sha256) {
+  const QString file = QString::fromStdString(archive.string());
+  const QString sha = QString::fromStdString(sha256);
+  if (!scriptPrompt_) {
+    scriptPrompt_ = [this](const QString& a, const QString& text, const QString& hash) {
+      ScriptTrustDialog dialog(a, text, hash, this);
+      return dialog.exec() == QDialog::Accepted;
+    };
+  }
+  if (!scriptPrompt_(file, QString::fromStdString(script), sha)) {
+    message(tr("'%1' was not opened: its pipeline script was not trusted").arg(file), true);
+    return fail(ErrorCode::InvalidInput,
+                archive.string() + " holds a pipeline script (pipeline.py, SHA-256 " + sha256 +
+                    ") that was not trusted; nothing ran");
+  }
+  if (script_->running())
+    return fail(ErrorCode::InvalidInput, "a pipeline script is running; wait for it to end");
+  if (!scriptLog_) {
+    scriptLog_ = new QPlainTextEdit(this);
+    scriptLog_->setReadOnly(true);
+    tabs_->addTab(scriptLog_, tr("Script"));
+  }
+  scriptLog_->clear();
+  scriptOutput_.clear();
+  tabs_->setCurrentWidget(scriptLog_);
+  setWindowTitle(tr("PickingDK Monitor - pipeline script of %1").arg(file));
+  message(tr("Running the pipeline script of '%1' (its own process; the 3D view does not follow "
+             "it)").arg(file));
+  const QString pdk = QCoreApplication::applicationDirPath() + QStringLiteral("/pdk");
+  if (!script_->start(pdk, file, sha, maxCycles_))
+    return fail(ErrorCode::NotFound, "cannot start " + pdk.toStdString() + " for the pipeline script");
   return {};
 }
 

@@ -4,6 +4,7 @@
 // the panels (statistics, event log, frame image, replay).
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 #include <QMainWindow>
@@ -13,6 +14,7 @@
 
 class QFrame;
 class QLabel;
+class QPlainTextEdit;
 class QPushButton;
 class QSlider;
 class QTabWidget;
@@ -29,6 +31,7 @@ class EventLogPanel;
 class FrameImagePanel;
 class ReplayPanel;
 class ReplaySession;
+class ScriptProcess;
 class StatisticsPanel;
 class TwinController;
 
@@ -42,8 +45,18 @@ class MonitorWindow : public QMainWindow {
   ~MonitorWindow() override;
 
   /// Opens an archive and loads its pipeline (the cell appears at once; the engine connects in
-  /// the background and the controls unlock when it is ready).
+  /// the background and the controls unlock when it is ready). An archive with a pipeline script
+  /// (pipeline.py) asks the script prompt first: trusted, the script runs in its own process
+  /// (`pdk run --trust-script`, output in the Script tab); not trusted, nothing runs.
   Status openArchive(const std::filesystem::path& archive, const SessionOptions& options = {});
+
+  /// Asks whether to run an archive's script: (archive, script text, SHA-256) -> trusted. The
+  /// default shows a ScriptTrustDialog; tests answer without a dialog.
+  using ScriptPrompt = std::function<bool(const QString&, const QString&, const QString&)>;
+  void setScriptPrompt(ScriptPrompt prompt) { scriptPrompt_ = std::move(prompt); }
+  /// The lines the running (or last) pipeline script printed.
+  const QStringList& scriptOutput() const { return scriptOutput_; }
+  ScriptProcess& scriptProcess() { return *script_; }
   /// Cycles a Start runs (0: until the bin is empty).
   void setMaxCycles(int cycles) { maxCycles_ = cycles; }
   /// Folder the Record button writes into (else it asks).
@@ -82,6 +95,9 @@ class MonitorWindow : public QMainWindow {
   void showFault(const FaultAdvice& advice);
   void onFaultAction(OperatorAction action);
   void message(const QString& text, bool error = false);
+  /// openArchive() for an archive that holds a pipeline script.
+  Status openScript(const std::filesystem::path& archive, const std::string& script,
+                    const std::string& sha256);
 
   std::shared_ptr<const plugin::Registry> registry_;
   std::unique_ptr<EngineSession> session_;
@@ -116,6 +132,10 @@ class MonitorWindow : public QMainWindow {
   ReplayPanel* replayPanel_ = nullptr;
   int maxCycles_ = 0;
   std::filesystem::path recordFolder_;
+  ScriptPrompt scriptPrompt_;
+  ScriptProcess* script_ = nullptr;
+  QPlainTextEdit* scriptLog_ = nullptr;
+  QStringList scriptOutput_;
 };
 
 }  // namespace pdk::monitor

@@ -34,6 +34,10 @@ target_link_libraries(pickingdk PRIVATE pdk_engine pdk_io pdk_studies)
 target_include_directories(pickingdk PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(pickingdk PRIVATE -Wall -Wextra)
 set_target_properties(pickingdk PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+# The monitor's script test runs a pipeline script through pdk and this module.
+if(TARGET test_monitor_script)
+  add_dependencies(test_monitor_script pickingdk)
+endif()
 # Type stubs beside the module, for editors and type checkers.
 configure_file(pickingdk.pyi ${CMAKE_BINARY_DIR}/python/pickingdk.pyi COPYONLY)
 

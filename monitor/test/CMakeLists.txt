@@ -15,3 +15,20 @@ else()
   add_test(NAME test_monitor COMMAND test_monitor)
 endif()
 set_tests_properties(test_monitor PROPERTIES TIMEOUT 900 LABELS gui)
+
+# An archive's pipeline script in the monitor: the trust dialog, an untrusted script refused, a
+# trusted one run by the pdk beside the test (python/CMakeLists.txt adds the module as a
+# dependency: it is configured after the monitor).
+add_executable(test_monitor_script script_trust_test.cpp)
+set_target_properties(test_monitor_script PROPERTIES AUTOMOC ON)
+target_link_libraries(test_monitor_script PRIVATE pdk_monitor_core Qt6::Test)
+target_compile_definitions(test_monitor_script PRIVATE PDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PDK_DEMO_GROUND_TRUTH_ARCHIVE="${CMAKE_BINARY_DIR}/resources/cells/demo_ground_truth.pdk")
+add_dependencies(test_monitor_script pdk pdk_demo_archive)
+if(XVFB_RUN)
+  add_test(NAME test_monitor_script
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:test_monitor_script>)
+else()
+  add_test(NAME test_monitor_script COMMAND test_monitor_script)
+endif()
+set_tests_properties(test_monitor_script PROPERTIES TIMEOUT 600 LABELS "gui;python")
