@@ -111,3 +111,43 @@ def test_run_script_from_python_checks_the_trust_and_the_script(script_archive,
     no_run = _with_script(ground_truth_archive, tmp_path, "print('hello')\n", "no_run.pdk")
     with pytest.raises(pickingdk.InvalidInputError, match=r"defines no run\(cell, cycles\)"):
         pickingdk.run_script(no_run, pickingdk.open_archive(no_run).script_sha256)
+
+
+TRUTH_SCRIPT = '''
+import pickingdk
+
+class ScriptTruthLocalizer(pickingdk.Localization):
+    """The simulated parts' true poses: a localizer the script brings along."""
+    def localize(self, frame):
+        return [{"id": t["id"], "pose": t["pose"], "score": t["visible_fraction"]}
+                for t in frame.ground_truth if t["visible_fraction"] > 0.5]
+
+# At the top level, before the cell is made: pipeline.json may bind the script's own services.
+pickingdk.register_localization("ScriptTruthLocalizer", ScriptTruthLocalizer)
+
+def run(cell, cycles):
+    cell.begin_cycle()
+    frame = cell.capture()
+    poses = cell.localize(frame)
+    for step in cell.plan(cell.grasp(frame, poses)[0]):
+        cell.move(step)
+        cell.tool(step)
+    cell.end_cycle("picked", f"part {step.object_id} of {len(poses)} found in Python")
+'''
+
+
+def test_a_script_registers_a_python_service_that_pipeline_json_binds(ground_truth_archive,
+                                                                       tmp_path):
+    # pack() checks pipeline.json's bindings against this process's registry, as pdk pack does.
+    pickingdk.register_localization("ScriptTruthLocalizer", lambda: None)
+    folder = tmp_path / "cell"
+    archive = pickingdk.open_archive(ground_truth_archive)
+    pipeline = archive.pipeline
+    pipeline["services"]["localization"] = {"plugin": "ScriptTruthLocalizer", "params": {}}
+    archive.pipeline = pipeline
+    archive.save(tmp_path / "bound.pdk")
+    output = _with_script(tmp_path / "bound.pdk", folder.parent, TRUTH_SCRIPT, "truth.pdk")
+    sha = pickingdk.open_archive(output).script_sha256
+    done = _pdk("run", output, "--trust-script", sha)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "found in Python" in done.stdout and "summary: 1 picked" in done.stdout
