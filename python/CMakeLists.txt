@@ -83,6 +83,8 @@ if(PDK_BUILD_TESTS)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
             -DPYTHON=${Python3_EXECUTABLE}
             -DPYTHON_DIR=${PDK_PYTHON_INSTALL_DIR}
+            -DARCHIVE=${PDK_DEMO_GROUND_TRUTH_ARCHIVE}
+            -DSCRIPT=${PROJECT_SOURCE_DIR}/examples/python/pipeline_script/pipeline.py
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.cmake)
   set_tests_properties(python_module_installs_and_imports PROPERTIES LABELS "python;install"
                        TIMEOUT 300)

@@ -1,7 +1,10 @@
-# cmake -DBUILD_DIR=... -DWORK_DIR=... -DPYTHON=... -DPYTHON_DIR=... -DLIBDIR=... -P install_test.cmake
-# Installs the engine, the plugins and the pickingdk module of BUILD_DIR into WORK_DIR/prefix and
-# imports the module from there with nothing of the build tree on the paths: the module finds
-# the installed engine by its RPATH and the engine the installed plugins beside it.
+# cmake -DBUILD_DIR=... -DWORK_DIR=... -DPYTHON=... -DPYTHON_DIR=... -DARCHIVE=... -DSCRIPT=...
+#       -P install_test.cmake
+# Installs the engine, the plugins, pdk and the pickingdk module of BUILD_DIR into
+# WORK_DIR/prefix and imports the module from there with nothing of the build tree on the paths:
+# the module finds the installed engine by its RPATH and the engine the installed plugins beside
+# it. Then the installed pdk runs a pipeline script (ARCHIVE with SCRIPT added), finding the
+# installed module by itself.
 cmake_minimum_required(VERSION 3.25)
 
 set(prefix ${WORK_DIR}/prefix)
@@ -45,3 +48,29 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "importing the installed pickingdk failed (${rc}):\n${out}\n${err}")
 endif()
 message(STATUS "${out}")
+
+# The installed pdk runs an archive's pipeline script with the installed module.
+set(make_archive [=[
+import pathlib, sys, tempfile, zipfile
+import pickingdk
+archive, script, output = sys.argv[1:4]
+with tempfile.TemporaryDirectory() as folder:
+    zipfile.ZipFile(archive).extractall(folder)
+    (pathlib.Path(folder) / "pipeline.py").write_text(pathlib.Path(script).read_text())
+    pickingdk.pack(folder, output)
+print(pickingdk.open_archive(output).script_sha256, end="")
+]=])
+execute_process(
+  COMMAND ${CMAKE_COMMAND} -E env --unset=PDK_PLUGIN_PATH PYTHONPATH=${prefix}/${PYTHON_DIR}
+          ${PYTHON} -c "${make_archive}" ${ARCHIVE} ${SCRIPT} ${WORK_DIR}/script.pdk
+  RESULT_VARIABLE rc OUTPUT_VARIABLE sha ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "packing an archive with a pipeline script failed (${rc}):\n${err}")
+endif()
+execute_process(
+  COMMAND ${CMAKE_COMMAND} -E env --unset=PDK_PLUGIN_PATH --unset=PYTHONPATH --unset=LD_LIBRARY_PATH
+          ${prefix}/bin/pdk run ${WORK_DIR}/script.pdk --trust-script ${sha} --cycles 1
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "summary: 1 picked, 1 cycles \\(pipeline script\\)")
+  message(FATAL_ERROR "the installed pdk did not run the pipeline script (${rc}):\n${out}\n${err}")
+endif()

@@ -151,3 +151,30 @@ def test_a_script_registers_a_python_service_that_pipeline_json_binds(ground_tru
     done = _pdk("run", output, "--trust-script", sha)
     assert done.returncode == 0, done.stdout + done.stderr
     assert "found in Python" in done.stdout and "summary: 1 picked" in done.stdout
+
+
+def test_ctrl_c_ends_a_script_and_halts_the_cell(ground_truth_archive, tmp_path):
+    import signal
+    archive = _with_script(ground_truth_archive, tmp_path,
+                           "import time\n"
+                           "def run(cell, cycles):\n"
+                           "    cell.begin_cycle()\n"
+                           "    print('script started', flush=True)\n"
+                           "    while True:\n"
+                           "        time.sleep(0.05)\n")
+    sha = pickingdk.open_archive(archive).script_sha256
+    # A session of its own: the signal goes to pdk and the script's process, as Ctrl-C does.
+    process = subprocess.Popen([os.environ["PDK_CLI"], "run", str(archive), "--trust-script", sha],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               start_new_session=True)
+    try:
+        for line in process.stdout:
+            if "script started" in line:
+                break
+        os.killpg(process.pid, signal.SIGINT)
+        out, err = process.communicate(timeout=60)
+    finally:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGKILL)
+    assert process.returncode == 1, err
+    assert "pdk: interrupted: the robot and the tool were halted" in err
