@@ -97,6 +97,15 @@ def test_a_script_that_raises_is_reported_with_its_line(ground_truth_archive, tm
     assert "Fix pipeline.py" in done.stderr
 
 
+def test_a_script_that_does_not_parse_is_reported_with_its_line(ground_truth_archive, tmp_path):
+    archive = _with_script(ground_truth_archive, tmp_path,
+                           "def run(cell, cycles):\n    cell.begin_cycle(\n")
+    done = _pdk("run", archive, "--trust-script", pickingdk.open_archive(archive).script_sha256)
+    assert done.returncode == 1
+    assert 'pipeline.py", line 2' in done.stderr and "SyntaxError" in done.stderr
+    assert "Fix pipeline.py" in done.stderr
+
+
 def test_run_script_from_python_checks_the_trust_and_the_script(script_archive,
                                                                 ground_truth_archive, tmp_path):
     with pytest.raises(pickingdk.InvalidInputError, match=f"trusted_sha256={SHA}"):
