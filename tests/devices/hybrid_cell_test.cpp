@@ -119,80 +119,130 @@ class WorldRig {
   std::jthread thread_;
 };
 
+/// The hybrid cell: the demo pipeline with the streamed robot and the Modbus vacuum, connected,
+/// with the rig playing the world between them.
+class HybridCell : public ::testing::Test {
+ protected:
+  void start(const std::vector<std::string>& robotSimOptions) {
+    cell_ = cell::cellFromJson(readJson(cellDir_ / "cell.json"));
+    ASSERT_TRUE(cell_) << cell_.error().describe();
+    auto spec = pipeline::pipelineFromJson(readJson(cellDir_ / "pipeline.json"));
+    ASSERT_TRUE(spec) << spec.error().describe();
+
+    std::string problem;
+    plc_ = test_devices::PlcEmulator::start({cell_->homeJoints}, problem);
+    ASSERT_TRUE(plc_) << problem;
+    // The robot moves twice as fast as in real time, to keep the test short; the cell clock
+    // counts the motions' own durations.
+    auto options = robotSimOptions;
+    options.insert(options.end(), {"--real-time-factor", "0.5"});
+    robotSim_ = test_devices::RobotSim::start(cellDir_.string(), options, problem);
+    ASSERT_TRUE(robotSim_) << problem;
+    ASSERT_EQ(spec->services[ServiceType::Capture3D].plugin, "VirtualCapture");
+    ASSERT_EQ(spec->services[ServiceType::Localization].plugin, "PPFLocalization");
+    ASSERT_EQ(spec->services[ServiceType::Grasping].plugin, "PassiveGripperGrasping");
+    ASSERT_EQ(spec->services[ServiceType::PathPlanning].plugin, "OMPLPlanner");
+    spec->services[ServiceType::RobotControl] = {"SocketRobotControl",
+                                                 {{"port", robotSim_->port()}}};
+    spec->services[ServiceType::GripperControl] = {"ModbusGripper", {{"port", plc_->port()}}};
+
+    registry_ = std::make_shared<plugin::Registry>();
+    for (const auto& error : registry_->loadDirectory(PDK_BUILD_PLUGIN_DIR))
+      ADD_FAILURE() << error.describe();
+    runner_ = std::make_unique<pipeline::PipelineRunner>(registry_);
+    auto loaded = runner_->load(*cell_, *spec, cellDir_);
+    ASSERT_TRUE(loaded) << loaded.error().describe();
+    auto connected = runner_->connect();
+    ASSERT_TRUE(connected) << connected.error().describe();
+
+    // The rig's own view of the robot: a second client of robot-sim.
+    watcher_ = std::make_shared<plugins::SocketRobotControl>();
+    ServiceContext context;
+    context.cell = &*cell_;
+    auto model = robot::loadRobotModel(*cell_, cellDir_);
+    ASSERT_TRUE(model);
+    context.robot = *model;
+    const auto* impl = registry_->find(ServiceType::RobotControl, "SocketRobotControl");
+    ASSERT_TRUE(impl);
+    ASSERT_TRUE(watcher_->configure(
+        params::withDefaults(impl->schema, {{"port", robotSim_->port()}}), context));
+    ASSERT_TRUE(watcher_->connect({}));
+    rig_ = std::make_unique<WorldRig>(runner_->simulation(), *cell_, (*model)->worldFromBase(),
+                                      *plc_, watcher_);
+    runner_->addObserver([this](const pipeline::Event& e) {
+      if (e.type == pipeline::EventType::GraspChosen && e.grasp) rig_->graspChosen(*e.grasp);
+      if (e.type == pipeline::EventType::Fault) faults_.push_back(e.message);
+    });
+  }
+  void TearDown() override {
+    if (runner_) runner_->disconnect();
+    rig_.reset();
+  }
+
+  const fs::path cellDir_ = fs::path(PDK_SOURCE_DIR) / "resources/cells/demo";
+  Result<cell::Cell> cell_;
+  std::unique_ptr<test_devices::PlcEmulator> plc_;
+  std::unique_ptr<test_devices::RobotSim> robotSim_;
+  std::shared_ptr<plugin::Registry> registry_;
+  std::unique_ptr<pipeline::PipelineRunner> runner_;
+  std::shared_ptr<plugins::SocketRobotControl> watcher_;
+  std::unique_ptr<WorldRig> rig_;
+  std::vector<std::string> faults_;
+};
+
 }  // namespace
 
-TEST(HybridCell, PerceptionWithTheStreamedRobotAndTheModbusVacuumClearsTheDemoBin) {
-  const fs::path cellDir = fs::path(PDK_SOURCE_DIR) / "resources/cells/demo";
-  auto cell = cell::cellFromJson(readJson(cellDir / "cell.json"));
-  ASSERT_TRUE(cell) << cell.error().describe();
-  auto spec = pipeline::pipelineFromJson(readJson(cellDir / "pipeline.json"));
-  ASSERT_TRUE(spec) << spec.error().describe();
-
-  std::string problem;
-  auto plc = test_devices::PlcEmulator::start({cell->homeJoints}, problem);
-  ASSERT_TRUE(plc) << problem;
-  // The robot moves twice as fast as in real time, to keep the test short; the cell clock counts
-  // the motions' own durations.
-  auto robotSim = test_devices::RobotSim::start(cellDir.string(), {"--real-time-factor", "0.5"},
-                                                problem);
-  ASSERT_TRUE(robotSim) << problem;
-  ASSERT_EQ(spec->services[ServiceType::Capture3D].plugin, "VirtualCapture");
-  ASSERT_EQ(spec->services[ServiceType::Localization].plugin, "PPFLocalization");
-  ASSERT_EQ(spec->services[ServiceType::Grasping].plugin, "PassiveGripperGrasping");
-  ASSERT_EQ(spec->services[ServiceType::PathPlanning].plugin, "OMPLPlanner");
-  spec->services[ServiceType::RobotControl] = {"SocketRobotControl",
-                                               {{"port", robotSim->port()}}};
-  spec->services[ServiceType::GripperControl] = {"ModbusGripper", {{"port", plc->port()}}};
-
-  auto registry = std::make_shared<plugin::Registry>();
-  for (const auto& error : registry->loadDirectory(PDK_BUILD_PLUGIN_DIR))
-    ADD_FAILURE() << error.describe();
-  pipeline::PipelineRunner runner(registry);
-  auto loaded = runner.load(*cell, *spec, cellDir);
-  ASSERT_TRUE(loaded) << loaded.error().describe();
-  auto connected = runner.connect();
-  ASSERT_TRUE(connected) << connected.error().describe();
-
-  // The rig's own view of the robot: a second client of robot-sim.
-  auto watcher = std::make_shared<plugins::SocketRobotControl>();
-  ServiceContext context;
-  context.cell = &*cell;
-  auto model = robot::loadRobotModel(*cell, cellDir);
-  ASSERT_TRUE(model);
-  context.robot = *model;
-  const auto* impl = registry->find(ServiceType::RobotControl, "SocketRobotControl");
-  ASSERT_TRUE(impl);
-  ASSERT_TRUE(watcher->configure(params::withDefaults(impl->schema, {{"port", robotSim->port()}}),
-                                 context));
-  ASSERT_TRUE(watcher->connect({}));
-  auto rig = std::make_unique<WorldRig>(runner.simulation(), *cell, (*model)->worldFromBase(), *plc,
-                                        watcher);
-  runner.addObserver([&](const pipeline::Event& e) {
-    if (e.type == pipeline::EventType::GraspChosen && e.grasp) rig->graspChosen(*e.grasp);
-    if (e.type == pipeline::EventType::Fault) ADD_FAILURE() << "fault: " << e.message;
-  });
-
+TEST_F(HybridCell, PerceptionWithTheStreamedRobotAndTheModbusVacuumClearsTheDemoBin) {
+  start({});
+  ASSERT_FALSE(HasFatalFailure());
   const auto started = std::chrono::steady_clock::now();
-  const auto report = runner.run(40, [](const pipeline::CycleReport& c) {
+  const auto report = runner_->run(40, [](const pipeline::CycleReport& c) {
     std::cout << "cycle " << c.cycle << ": " << toString(c.outcome)
               << (c.message.empty() ? "" : " | " + c.message) << std::endl;
   });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  runner.disconnect();
-  const int attached = rig->attached(), missed = rig->missed();
-  rig.reset();
+  runner_->disconnect();
+  const int attached = rig_->attached(), missed = rig_->missed();
+  rig_.reset();
   std::cout << report.picks << " picks in " << report.cycles.size() << " cycles, " << attached
             << " parts gripped, " << missed << " grips without a part at the cup, "
             << report.totalCycleSeconds() << " s cell time, " << seconds << " s wall time; "
             << report.endReason << std::endl;
 
+  EXPECT_TRUE(faults_.empty()) << faults_.front();
   EXPECT_TRUE(report.binEmpty) << report.endReason;
   ASSERT_TRUE(report.partsLeft);
   EXPECT_EQ(*report.partsLeft, 0) << "parts left in the simulated bin";
   EXPECT_EQ(report.picks, attached) << "every pick gripped a part of the pile";
-  EXPECT_EQ(report.picks, static_cast<int>(runner.simulation()->parts().size()));
+  EXPECT_EQ(report.picks, static_cast<int>(runner_->simulation()->parts().size()));
   EXPECT_EQ(report.wrongPicks, 0);
   // The cycle ended at home with the vacuum off.
-  EXPECT_FALSE(plc->coil(kOnCoil));
+  EXPECT_FALSE(plc_->coil(kOnCoil));
+}
+
+// The robot link drops while the robot carries a part (the 6th motion of the first cycle: the
+// lift or the way to the drop): the cycle faults naming the robot, the robot stands, and the
+// vacuum keeps holding the part.
+TEST_F(HybridCell, ARobotLinkLostWhileCarryingFaultsTheCellTheRobotStandsAndTheVacuumHolds) {
+  start({"--drop-link-at-motion", "6"});
+  ASSERT_FALSE(HasFatalFailure());
+  const auto report = runner_->runCycle();
+  std::cout << toString(report.outcome) << ": " << report.message << std::endl;
+  EXPECT_EQ(report.outcome, pipeline::CycleOutcome::Faulted)
+      << toString(report.outcome) << ": " << report.message;
+  EXPECT_EQ(runner_->state(), pipeline::CycleState::Faulted);
+  EXPECT_NE(report.message.find("SocketRobotControl at 127.0.0.1"), std::string::npos)
+      << report.message;
+  ASSERT_FALSE(faults_.empty());
+
+  EXPECT_TRUE(plc_->coil(kOnCoil)) << "the vacuum was switched off";
+  EXPECT_TRUE(runner_->simulation()->attachedPart()) << "the part fell";
+  auto first = watcher_->robotState();
+  ASSERT_TRUE(first) << first.error().describe();
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  auto second = watcher_->robotState();
+  ASSERT_TRUE(second) << second.error().describe();
+  EXPECT_FALSE(second->flags & robot_link::kMoving) << "the robot still moves";
+  EXPECT_EQ(first->positions, second->positions) << "the robot stands";
 }
