@@ -6,6 +6,9 @@
 
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <sys/wait.h>
+
+#include <cstdio>
 
 #include <chrono>
 #include <future>
@@ -392,6 +395,48 @@ TEST(SocketRobotLink, MessagesPaddedTo16ByteRecordsFlowBothWays) {
   ASSERT_TRUE(moved) << moved.error().describe();
   EXPECT_NEAR(moved->finalState.positions[0], q1[0], 1e-6);
   EXPECT_TRUE((*robot)->setOutput("bin_vibrator", false));
+}
+
+namespace {
+
+/// Runs `pdk robot-sim ARGS` (bounded to 20 s), its exit code and output.
+std::pair<int, std::string> robotSimCommand(const std::string& args) {
+  const std::string command = "timeout 20 " + std::string(PDK_CLI) + " robot-sim --plugin-dir " +
+                              PDK_BUILD_PLUGIN_DIR + " " + args + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::string out;
+  char buffer[512];
+  while (pipe && std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  const int status = pipe ? ::pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+}  // namespace
+
+TEST(RobotSimCommand, MistakesOnTheCommandLineAreNamedAndNothingListens) {
+  const std::string cell = " --cell " + kDemoCell;
+  struct Case {
+    std::string args, says;
+  };
+  for (const auto& c : std::vector<Case>{
+           {"--cell /nonexistent/cell", "cannot read the cell"},
+           {cell + " --host 999.1.2.3", "is no IPv4 address"},
+           {cell + " --input door", "is not NAME=0 or NAME=1"},
+           {cell + " --connect-to localhost", "is not HOST:PORT"}}) {
+    const auto [code, out] = robotSimCommand(c.args);
+    EXPECT_EQ(code, 1) << c.args << ": " << out;
+    EXPECT_NE(out.find(c.says), std::string::npos) << c.args << ": " << out;
+    EXPECT_EQ(out.find("listening on"), std::string::npos) << c.args << ": " << out;
+  }
+  // A port that is taken.
+  std::string problem;
+  auto sim = RobotSim::start(kDemoCell, {}, problem);
+  ASSERT_TRUE(sim) << problem;
+  const auto [code, out] = robotSimCommand(cell + " --port " + std::to_string(sim->port()));
+  EXPECT_EQ(code, 1) << out;
+  EXPECT_NE(out.find("cannot listen on 127.0.0.1:" + std::to_string(sim->port())),
+            std::string::npos)
+      << out;
 }
 
 namespace {
