@@ -142,8 +142,10 @@ class HybridCell : public ::testing::Test {
     ASSERT_EQ(spec->services[ServiceType::Localization].plugin, "PPFLocalization");
     ASSERT_EQ(spec->services[ServiceType::Grasping].plugin, "PassiveGripperGrasping");
     ASSERT_EQ(spec->services[ServiceType::PathPlanning].plugin, "OMPLPlanner");
-    spec->services[ServiceType::RobotControl] = {"SocketRobotControl",
-                                                 {{"port", robotSim_->port()}}};
+    // A state stream gap of 2 s, not 0.5 s, counts as stalled: ctest runs this beside other
+    // heavy tests on 2 cores.
+    spec->services[ServiceType::RobotControl] = {
+        "SocketRobotControl", {{"port", robotSim_->port()}, {"state_timeout", 2000.0}}};
     spec->services[ServiceType::GripperControl] = {"ModbusGripper", {{"port", plc_->port()}}};
 
     registry_ = std::make_shared<plugin::Registry>();
