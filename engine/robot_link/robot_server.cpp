@@ -250,42 +250,48 @@ Status RobotServer::collect(Session& session, std::uint32_t request, const Move&
     session.pending.points.push_back(TrajectoryPoint{w.positions, {}, w.time});
   ++session.nextChunk;
   if (!(move.flags & kLastChunk)) return send(session, Ack{}, request);
+  JointTrajectory trajectory = std::move(session.pending);
+  session.pending = {};
+  std::shared_ptr<Session> self;
+  int ordinal = 0;
   {
+    // The motion is claimed before the ack goes out, so no other client's can start meanwhile.
     std::lock_guard lock(mutex_);
-    if (moving_) {
-      session.pending = {};
-      return send(session,
-                  Fault{kFaultBusy, formatText("motion %u still runs; stop it or wait for its "
-                                               "end", motion_)},
-                  request);
+    if (!moving_)
+      for (auto& s : sessions_)
+        if (s.get() == &session) self = s;
+    if (self) {
+      if (motionThread_.joinable()) motionThread_.join();  // it has ended: moving_ is false
+      moving_ = true;
+      halted_ = false;
+      faultCode_ = 0;
+      motion_ = session.collecting;
+      owner_ = self;
+      ordinal = ++motions_;
     }
   }
-  if (auto acked = send(session, Ack{}, request); !acked) return acked;
-  startMotion(session, request, std::move(session.pending));
-  session.pending = {};
-  return {};
-}
-
-void RobotServer::startMotion(Session& session, std::uint32_t request, JointTrajectory trajectory) {
-  std::shared_ptr<Session> self;
-  {
-    std::lock_guard lock(mutex_);
-    for (auto& s : sessions_)
-      if (s.get() == &session) self = s;
+  if (!self) {
+    std::uint32_t running = 0;
+    {
+      std::lock_guard lock(mutex_);
+      running = motion_;
+    }
+    return send(session,
+                Fault{kFaultBusy,
+                      formatText("motion %u still runs; stop it or wait for its end", running)},
+                request);
   }
-  if (!self) return;
+  auto acked = send(session, Ack{}, request);
   std::lock_guard lock(mutex_);
-  if (motionThread_.joinable()) motionThread_.join();  // the last one has ended (moving_ false)
-  moving_ = true;
-  halted_ = false;
-  faultCode_ = 0;
-  motion_ = session.collecting;
-  owner_ = self;
-  const int ordinal = ++motions_;
+  if (!acked) {
+    moving_ = false;
+    return acked;
+  }
   motionThread_ = std::thread([this, self, request, id = motion_, ordinal,
                                t = std::move(trajectory)]() mutable {
     runMotion(self, request, id, ordinal, std::move(t));
   });
+  return {};
 }
 
 void RobotServer::runMotion(std::shared_ptr<Session> session, std::uint32_t request,

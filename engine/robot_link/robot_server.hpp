@@ -62,7 +62,6 @@ class RobotServer {
   void runSession(std::shared_ptr<Session> session, std::stop_token stop);
   Status handle(Session& session, const Header& header, const Message& message);
   Status collect(Session& session, std::uint32_t request, const Move& move);
-  void startMotion(Session& session, std::uint32_t request, JointTrajectory trajectory);
   void runMotion(std::shared_ptr<Session> session, std::uint32_t request, std::uint32_t id,
                  int ordinal, JointTrajectory trajectory);
   State state() const;
