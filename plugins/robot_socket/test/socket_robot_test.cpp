@@ -204,7 +204,13 @@ TEST_F(SocketRobot, AMotionFromASecondClientWhileOneRunsIsRefusedAsBusy) {
   auto second = connected();
   ASSERT_TRUE(second);
   auto running = std::async(std::launch::async, [&] { return robot_->execute(motion, {}); });
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  bool moving = false;  // the second client sees the first one's motion under way
+  for (int i = 0; i < 500 && !moving; ++i) {
+    auto state = second->robotState();
+    moving = state && (state->flags & robot_link::kMoving);
+    if (!moving) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_TRUE(moving) << "the first motion never started";
   const auto q = joints(*second);
   auto refused = second->execute(test_suite::smoothMotion(names(), q, q, 0.2), {});
   ASSERT_FALSE(refused);
