@@ -120,6 +120,7 @@ struct CollisionWorld::Data {
   std::vector<std::pair<std::size_t, std::size_t>> selfPairs;  ///< checked self pairs
   std::vector<AllowedPair> allowed;
   std::size_t attachedIndex = kNone;
+  std::optional<Eigen::AlignedBox3d> partBox;  ///< the part mesh's box, part frame
   int tip = -1;
 
   // The scene cloud: its voxels, and the octree without the excluded ones.
@@ -353,6 +354,8 @@ Result<CollisionWorld> CollisionWorld::build(const cell::Cell& cell, const fs::p
     auto mesh = meshes.load(dataDir / cell.part.mesh,
                             Eigen::Vector3d::Constant(cell.part.meshScale), "cell.part.mesh");
     if (!mesh) return std::unexpected(mesh.error());
+    const auto& local = (*mesh)->aabb_local;
+    d.partBox = Eigen::AlignedBox3d(local.min_, local.max_);
     d.attachedIndex = d.bodies.size();
     d.addBody("attached part", Data::Frame::Tcp, d.tip, tipGroup, true, *mesh, Pose::Identity(),
               true);
@@ -365,6 +368,23 @@ Result<CollisionWorld> CollisionWorld::build(const cell::Cell& cell, const fs::p
 
 void CollisionWorld::setSceneCloud(const PointCloud* cloud, const Eigen::Vector3d& excludeCentre,
                                    double excludeRadius) {
+  const double r2 = excludeRadius * excludeRadius;
+  setSceneCloud(cloud, [&](const Eigen::Vector3d& voxel) {
+    return excludeRadius > 0 && (voxel - excludeCentre).squaredNorm() <= r2;
+  });
+}
+
+void CollisionWorld::setSceneCloud(const PointCloud* cloud, const Pose& excludeBox,
+                                   const Eigen::Vector3d& excludeBoxSize) {
+  const Pose boxFromWorld = excludeBox.inverse();
+  const Eigen::Vector3d half = excludeBoxSize / 2;
+  setSceneCloud(cloud, [&](const Eigen::Vector3d& voxel) {
+    return ((boxFromWorld * voxel).cwiseAbs().array() <= half.array()).all();
+  });
+}
+
+void CollisionWorld::setSceneCloud(const PointCloud* cloud,
+                                   const std::function<bool(const Eigen::Vector3d&)>& isExcluded) {
   auto& d = *data_;
   if (!cloud || cloud->empty()) {
     d.cloudStamp = {};
@@ -410,13 +430,9 @@ void CollisionWorld::setSceneCloud(const PointCloud* cloud, const Eigen::Vector3
   // The voxels near the target part are left out.
   octomap::OcTree keyer(resolution);
   std::vector<std::size_t> excluded;
-  if (excludeRadius > 0) {
-    const double r2 = excludeRadius * excludeRadius;
-    for (std::size_t i = 0; i < d.voxels.size(); ++i) {
-      const auto c = keyer.keyToCoord(d.voxels[i]);
-      const Eigen::Vector3d centre(c.x(), c.y(), c.z());
-      if ((centre - excludeCentre).squaredNorm() <= r2) excluded.push_back(i);
-    }
+  for (std::size_t i = 0; i < d.voxels.size(); ++i) {
+    const auto c = keyer.keyToCoord(d.voxels[i]);
+    if (isExcluded(Eigen::Vector3d(c.x(), c.y(), c.z()))) excluded.push_back(i);
   }
   if (!rebuild && excluded == d.excluded && d.octree) return;
   d.excluded = std::move(excluded);
@@ -527,6 +543,8 @@ double CollisionWorld::clearance(const std::vector<double>& q,
 }
 
 std::size_t CollisionWorld::attachedPartBody() const { return data_->attachedIndex; }
+
+const std::optional<Eigen::AlignedBox3d>& CollisionWorld::partBox() const { return data_->partBox; }
 std::size_t CollisionWorld::bodyCount() const { return data_->bodies.size(); }
 std::size_t CollisionWorld::obstacleCount() const { return data_->obstacles.size(); }
 const std::string& CollisionWorld::bodyName(std::size_t index) const {

@@ -6,12 +6,15 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <tuple>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "engine/cell/cell.hpp"
 #include "engine/core/error.hpp"
@@ -94,6 +97,9 @@ class CollisionWorld {
   /// cloud are kept while the same cloud comes back; nullptr removes the cloud.
   void setSceneCloud(const PointCloud* cloud, const Eigen::Vector3d& excludeCentre = {},
                      double excludeRadius = 0);
+  /// The same, leaving out the points inside the box of `excludeBoxSize` (m) at `excludeBox`.
+  void setSceneCloud(const PointCloud* cloud, const Pose& excludeBox,
+                     const Eigen::Vector3d& excludeBoxSize);
   /// Number of occupied voxels of the scene octree in use (0 without a cloud).
   std::size_t sceneVoxelCount() const;
 
@@ -115,6 +121,8 @@ class CollisionWorld {
 
   /// Index of the attached-part body (its pairs may be allowed while it leaves its rest).
   std::size_t attachedPartBody() const;
+  /// The part mesh's bounding box in the part frame (m); nullopt when the cell has no part mesh.
+  const std::optional<Eigen::AlignedBox3d>& partBox() const;
   /// Number of bodies (robot links, tool, carried part) and of fixed obstacles.
   std::size_t bodyCount() const;
   std::size_t obstacleCount() const;
@@ -127,6 +135,8 @@ class CollisionWorld {
 
  private:
   struct Data;
+  void setSceneCloud(const PointCloud* cloud,
+                     const std::function<bool(const Eigen::Vector3d&)>& isExcluded);
   std::vector<CollisionPair> query(const std::vector<double>& q,
                                    const std::optional<Pose>& tcpFromPart,
                                    const std::set<CollisionPair>* allowed, bool firstOnly) const;

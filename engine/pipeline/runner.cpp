@@ -527,6 +527,7 @@ Result<std::vector<PipelineRunner::PlannedStep>> PipelineRunner::planSequence(
     // the robot's full limits and the controller slows them down.
     request.budget = std::chrono::milliseconds(spec_.cycle.planningBudgetMs);
     request.targetObjectId = grasp.objectId;
+    request.targetPartPose = grasp.tcpPose * grasp.partInTcp;
     request.sceneCloud = carrying ? nullptr : sceneCloud;
     if (carrying) request.attachedPartInTcp = grasp.partInTcp;
     switch (step.target) {

@@ -30,6 +30,9 @@ struct MotionRequest {
   const PointCloud* sceneCloud = nullptr;
   /// Parts that may be touched (the one being picked).
   std::optional<std::int64_t> targetObjectId;
+  /// World pose of the part being picked: planners leave the scene points it covers out of the
+  /// obstacles. Without it they fall back to a distance around the goal TCP.
+  std::optional<Pose> targetPartPose;
   /// Scale of the robot's velocity and acceleration limits, (0, 1].
   double speedScale = 1.0;
   /// Planning time budget; PlanningFailed with a time-out message when exceeded.

@@ -205,6 +205,7 @@ Status GripperGrasping::configureCommon(const nlohmann::json& p, const ServiceCo
     world_ = std::make_unique<collision::CollisionWorld>(std::move(*world));
   }
   tool_ = std::make_unique<ToolCollision>(cell_.bin);
+  tool_->setPartMesh(partMesh_.vertices, partMesh_.triangles);
   return {};
 }
 
@@ -220,6 +221,17 @@ std::optional<std::string> GripperGrasping::checkCandidate(const ObjectPose& obj
     const ToolShape swept = sweptAlongApproach(shape, point.approachDistance, wallPadding_);
     if (auto wall = tool_->hitsBin(swept, tcp))
       return "the " + shape.name + " would hit the " + *wall;
+  }
+  // The part goes back out along the approach (post-pick): it must not be driven into the bin.
+  // Checked as the planner checks that straight retreat: without padding, and leaving out the
+  // walls the part already touches at rest (what touches at the start of a motion may).
+  const Pose tcpFromPart = tcp.inverse() * object.pose;
+  const auto atRest = tool_->partNearBin(object.pose, 0.0);
+  for (const double share : {0.5, 1.0}) {
+    const Pose lifted = alongApproach(tcp, share * point.approachDistance) * tcpFromPart;
+    for (const auto& wall : tool_->partNearBin(lifted, 0.0))
+      if (std::find(atRest.begin(), atRest.end(), wall) == atRest.end())
+        return "the part would hit the " + wall + " as the tool lifts it out along the approach";
   }
   if (tool_->hasScene()) {
     // The part being picked is not an obstacle: ignore contacts within its bounding box, grown

@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/octree/octree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -31,6 +32,8 @@ fcl::Transform3d toFcl(const Pose& pose) {
 struct NamedObstacle {
   std::string name;
   std::unique_ptr<CollisionObject> object;
+  Eigen::Vector3d size;  ///< box size, m
+  Pose pose;             ///< world pose of the box centre
 };
 
 }  // namespace
@@ -56,6 +59,7 @@ ToolShape sweptAlongApproach(const ToolShape& shape, double distance, double pad
 
 struct ToolCollision::Impl {
   std::vector<NamedObstacle> bin;
+  std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> part;
   std::shared_ptr<fcl::OcTreed> octree;
   std::unique_ptr<CollisionObject> scene;
 };
@@ -81,7 +85,7 @@ ToolCollision::ToolCollision(const cell::Bin& bin) : impl_(std::make_unique<Impl
     auto object = std::make_unique<CollisionObject>(
         std::make_shared<fcl::Boxd>(p.size.x(), p.size.y(), p.size.z()), toFcl(bin.pose * local));
     object->computeAABB();
-    impl_->bin.push_back({p.name, std::move(object)});
+    impl_->bin.push_back({p.name, std::move(object), p.size, bin.pose * local});
   }
 }
 
@@ -98,6 +102,40 @@ std::optional<std::string> ToolCollision::hitsBin(const ToolShape& shape,
     if (result.isCollision()) return obstacle.name;
   }
   return std::nullopt;
+}
+
+void ToolCollision::setPartMesh(const std::vector<Eigen::Vector3d>& vertices,
+                                const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Triangle> faces;
+  faces.reserve(triangles.size());
+  for (const auto& t : triangles)
+    faces.emplace_back(t[0], t[1], t[2]);
+  model->beginModel();
+  model->addSubModel(vertices, faces);
+  model->endModel();
+  model->computeLocalAABB();
+  impl_->part = std::move(model);
+}
+
+std::vector<std::string> ToolCollision::partNearBin(const Pose& worldFromPart,
+                                                    double padding) const {
+  std::vector<std::string> near;
+  if (!impl_->part) return near;
+  CollisionObject part(impl_->part, toFcl(worldFromPart));
+  part.computeAABB();
+  for (const auto& obstacle : impl_->bin) {
+    // The box grown on every side, as the planner pads its obstacles.
+    const Eigen::Vector3d grown = obstacle.size + Eigen::Vector3d::Constant(2 * padding);
+    CollisionObject padded(std::make_shared<fcl::Boxd>(grown.x(), grown.y(), grown.z()),
+                           toFcl(obstacle.pose));
+    padded.computeAABB();
+    if (!part.getAABB().overlap(padded.getAABB())) continue;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    if (fcl::collide(&part, &padded, request, result) > 0) near.push_back(obstacle.name);
+  }
+  return near;
 }
 
 void ToolCollision::setScene(const PointCloud& worldCloud, double resolution) {

@@ -4,6 +4,8 @@
 // pick, each shape's swept volume is the same shape stretched back along -Z, which is checked
 // exactly instead of at sampled positions.
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -44,6 +46,14 @@ class ToolCollision {
 
   /// The first bin wall or floor that `shape` at world pose `worldFromTcp` overlaps, if any.
   std::optional<std::string> hitsBin(const ToolShape& shape, const Pose& worldFromTcp) const;
+
+  /// Sets the part's mesh (part frame, metres) for `partNearBin`.
+  void setPartMesh(const std::vector<Eigen::Vector3d>& vertices,
+                   const std::vector<std::array<std::uint32_t, 3>>& triangles);
+  /// The bin walls and floor whose boxes, grown by `padding` m on every side (as the planner
+  /// pads its obstacles), the part's mesh at `worldFromPart` overlaps, by name; empty without a
+  /// part mesh.
+  std::vector<std::string> partNearBin(const Pose& worldFromPart, double padding) const;
 
   /// Replaces the scene octree by the world-frame cloud at `resolution` m (empty cloud: none).
   void setScene(const PointCloud& worldCloud, double resolution);

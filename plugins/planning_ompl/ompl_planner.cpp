@@ -61,7 +61,9 @@ params::Schema OmplPlanner::schema() {
           .range(0, 500)
           .defaults(60.0)
           .withDoc("Scene points within this distance of the goal TCP belong to the part being "
-                   "picked and are not obstacles."),
+                   "picked and are not obstacles, for requests that do not give the part's pose. "
+                   "The pipeline gives it: then the points inside the part's box, grown by a "
+                   "voxel's diagonal, are left out."),
       real("octree_resolution")
           .withLabel("Octree resolution")
           .withUnit("mm")
@@ -171,6 +173,7 @@ Status OmplPlanner::configure(const nlohmann::json& p, const ServiceContext& con
     options.selfCollisionSamples = p.at("self_collision_samples").get<int>();
     options.toolAsCylinder = p.at("tool_as_cylinder").get<bool>();
     options.octreeResolution = p.at("octree_resolution").get<double>() * 1e-3;
+    octreeResolution_ = options.octreeResolution;
     options.seed = seed_;
     checker_.reset();
     contactChecker_.reset();
@@ -388,9 +391,21 @@ Result<JointTrajectory> OmplPlanner::plan(const MotionRequest& request, std::sto
       goalPose = std::get<Pose>(request.goal);
     }
 
-    // Obstacles of this query: the scene cloud without the part being picked.
-    activeWorld_->setSceneCloud(request.sceneCloud, goalPose.translation(),
-                          request.targetObjectId ? targetClearance_ : 0.0);
+    // Obstacles of this query: the scene cloud without the part being picked. With the part's
+    // pose, its points are those in its box grown by a voxel's diagonal (as the grasp search has
+    // it: a voxel holding a surface point reaches that far); without it, those within
+    // target_clearance of the goal TCP.
+    if (request.targetPartPose && activeWorld_->partBox()) {
+      const auto& box = *activeWorld_->partBox();
+      Pose boxPose = *request.targetPartPose;
+      boxPose.translation() = *request.targetPartPose * box.center();
+      activeWorld_->setSceneCloud(
+          request.sceneCloud, boxPose,
+          box.sizes() + Eigen::Vector3d::Constant(2 * std::sqrt(3.0) * octreeResolution_));
+    } else {
+      activeWorld_->setSceneCloud(request.sceneCloud, goalPose.translation(),
+                                  request.targetObjectId ? targetClearance_ : 0.0);
+    }
     if (auto going = keepGoing(stop, deadline, request.budget); !going)
       return std::unexpected(going.error());
 

@@ -76,6 +76,7 @@ class OmplPlanner : public PathPlanning {
   int ikRestarts_ = 24;
   double samplePeriod_ = 0.01;
   double targetClearance_ = 0.06;
+  double octreeResolution_ = 0.005;
   std::uint64_t seed_ = 1;
   PlanStats stats_;
   std::mutex planMutex_;  // the collision world is posed per query: one plan at a time

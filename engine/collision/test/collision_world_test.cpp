@@ -214,6 +214,17 @@ TEST(CollisionWorld, SceneOctreeBlocksAToolPlunge) {
   EXPECT_TRUE(demo.world.isStateValid(plunged, std::nullopt));
   demo.world.setSceneCloud(&cloud, {1.30, 0.0, 0.50}, 0.06);  // a target elsewhere
   EXPECT_FALSE(demo.world.isStateValid(plunged, std::nullopt).valid);
+  // Or left out inside a part's box, turned 45 deg: a box holding the whole patch leaves out
+  // every voxel; one that holds half of it, about half.
+  const Pose turned = poseFromXyzRpy({1.05, 0.0, 0.50}, {0, 0, std::numbers::pi / 4});
+  demo.world.setSceneCloud(&cloud, turned, Eigen::Vector3d(0.09, 0.09, 0.01));
+  EXPECT_EQ(demo.world.sceneVoxelCount(), 0u);
+  demo.world.setSceneCloud(&cloud);
+  const std::size_t all = demo.world.sceneVoxelCount();
+  Pose half = Pose::Identity();
+  half.translation() = Eigen::Vector3d(1.05 + 0.02, 0.0, 0.50);
+  demo.world.setSceneCloud(&cloud, half, Eigen::Vector3d(0.04, 0.08, 0.01));
+  EXPECT_NEAR(static_cast<double>(demo.world.sceneVoxelCount()), all / 2.0, all * 0.15);
   demo.world.setSceneCloud(nullptr);
   EXPECT_TRUE(demo.world.isStateValid(plunged, std::nullopt));
 }

@@ -326,6 +326,46 @@ TEST(PassiveGripper, GraspThatWouldHitTheBinWallIsRejected) {
   EXPECT_EQ(objectOrder(*grasps).size(), 2u) << joined(slim.rejections());
 }
 
+TEST(PassiveGripper, APartLiftedOutAlongATiltedApproachMustClearTheWalls) {
+  // A 300 mm plate tilted 20 deg about x, grasped along its face normal: the post-pick retreat
+  // lifts it 80 mm along that normal, 27 mm sideways towards wall -y. The tool above it clears
+  // the wall; the plate's low edge, 15 mm from the wall, would be driven into it.
+  const Eigen::Vector3d size(0.1, 0.3, 0.01);
+  const auto c = demoCell(size, kPi, 0.0);
+  PassiveGripperGrasping g;
+  ASSERT_TRUE(configure(g, c, kNoRobot));
+  const double tilt = 20 * kPi / 180;
+  // The plate's extent towards -y from its origin, tilted by +20 deg about x.
+  const double reach = size.y() / 2 * std::cos(tilt) + size.z() * std::sin(tilt);
+  auto plate = [&](std::int64_t id, double gapToWall, double signedTilt) {
+    ObjectPose o;
+    o.id = id;
+    o.score = 0.9;
+    const double y = -c.bin.innerSize.y() / 2 + gapToWall + reach;
+    o.pose = c.bin.pose * poseFromXyzRpy({0, y, 0.06}, {signedTilt, 0, 0});
+    return o;
+  };
+  GraspRequest request;
+  request.objects = {plate(1, 0.015, tilt)};
+  auto grasps = g.computeGrasps(request, {});
+  ASSERT_TRUE(grasps);
+  EXPECT_TRUE(grasps->empty());
+  ASSERT_EQ(g.rejections().size(), 1u);
+  EXPECT_NE(g.rejections()[0].find("the part would hit the bin wall -y as the tool lifts it"),
+            std::string::npos)
+      << g.rejections()[0];
+  // 40 mm from the wall the 27 mm sideways lift plus the 5 mm padding fit.
+  request.objects = {plate(2, 0.040, tilt)};
+  grasps = g.computeGrasps(request, {});
+  ASSERT_TRUE(grasps);
+  EXPECT_FALSE(grasps->empty()) << joined(g.rejections());
+  // Tilted the other way, the lift leads away from the near wall.
+  request.objects = {plate(3, 0.015, -tilt)};
+  grasps = g.computeGrasps(request, {});
+  ASSERT_TRUE(grasps);
+  EXPECT_FALSE(grasps->empty()) << joined(g.rejections());
+}
+
 TEST(PassiveGripper, GraspThatWouldHitANeighbouringPartIsRejected) {
   const Eigen::Vector3d low(0.06, 0.06, 0.03), tall(0.06, 0.06, 0.12);
   const auto c = demoCell(low, kPi, 0.0);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/cell/cell_json.hpp"
+#include "engine/geometry/mesh_loader.hpp"
 #include "engine/robot/urdf_loader.hpp"
 
 namespace fs = std::filesystem;
@@ -83,6 +84,24 @@ PointCloud patch(const Eigen::Vector3d& centre, double half) {
   for (double x = -half; x <= half; x += 0.002)
     for (double y = -half; y <= half; y += 0.002)
       cloud.points.emplace_back((centre + Eigen::Vector3d(x, y, 0)).cast<float>());
+  cloud.width = cloud.points.size();
+  cloud.height = 1;
+  return cloud;
+}
+
+/// Points on the surface of `mesh` at `worldFromPart`, about `step` m apart along each triangle.
+PointCloud surfacePoints(const geometry::TriangleSoup& mesh, const Pose& worldFromPart,
+                         double step) {
+  PointCloud cloud;
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
+    const int n = std::max(1, static_cast<int>(std::ceil(std::max((b - a).norm(), (c - a).norm()) / step)));
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) {
+        const Eigen::Vector3d p = a + (b - a) * i / n + (c - a) * j / n;
+        cloud.points.emplace_back((worldFromPart * p).cast<float>());
+      }
+  }
   cloud.width = cloud.points.size();
   cloud.height = 1;
   return cloud;
@@ -188,6 +207,44 @@ TEST(OmplPlanner, SceneCloudBlocksAPlungeButNotThePick) {
   r.targetObjectId = 3;
   auto pick = f.planner.plan(r, {});
   EXPECT_TRUE(pick) << pick.error().describe();
+}
+
+TEST(OmplPlanner, OnlyThePickedPartsOwnPointsAreLeftOutOfTheScene) {
+  // The demo's hat part (144 mm across), tilted 20 deg, its whole surface in the scene cloud.
+  Fixture f;
+  const auto hat = geometry::loadTriangleMesh(kDemo / f.cell.part.mesh, f.cell.part.meshScale,
+                                              "cell.part.mesh");
+  ASSERT_TRUE(hat) << hat.error().describe();
+  const Pose part = f.cell.bin.pose * poseFromXyzRpy({0, 0, 0.06}, {20 * kPi / 180, 0, 0.3});
+  const PointCloud cloud = surfacePoints(*hat, part, 0.002);
+  const Pose goal = part * f.cell.part.graspPoints[0].pose;
+  // The approach starts 150 mm back, so that a neighbour can lie on the way in.
+  const Eigen::Vector3d back = -goal.linear().col(2);
+  Pose start = goal;
+  start.translation() += back * 0.15;
+  auto r = f.request(f.ik(start), goal, MotionType::Linear);
+  r.sceneCloud = &cloud;
+  auto unexcluded = f.planner.plan(r, {});
+  ASSERT_FALSE(unexcluded) << "the cup lands on the part's own points";
+  EXPECT_NE(unexcluded.error().message.find("scene cloud"), std::string::npos)
+      << unexcluded.error().message;
+  // Given the part's pose, the points in its box are its own.
+  r.targetObjectId = 7;
+  r.targetPartPose = part;
+  auto pick = f.planner.plan(r, {});
+  EXPECT_TRUE(pick) << pick.error().describe();
+  // A neighbour lying across the way in, 40 mm before the goal: outside the part's box, an
+  // obstacle (a distance around the goal TCP, target_clearance 60 mm, would leave it out).
+  PointCloud withNeighbour = cloud;
+  const PointCloud neighbour = patch(goal.translation() + back * 0.04, 0.03);
+  withNeighbour.points.insert(withNeighbour.points.end(), neighbour.points.begin(),
+                              neighbour.points.end());
+  withNeighbour.width = withNeighbour.points.size();
+  r.sceneCloud = &withNeighbour;
+  auto blocked = f.planner.plan(r, {});
+  ASSERT_FALSE(blocked);
+  EXPECT_NE(blocked.error().message.find("scene cloud"), std::string::npos)
+      << blocked.error().message;
 }
 
 TEST(OmplPlanner, UnknownPlannerIsRefused) {
