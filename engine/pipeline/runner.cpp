@@ -6,6 +6,7 @@
 
 #include "engine/core/text.hpp"
 #include "engine/perception/bin_floor.hpp"
+#include "engine/pipeline/step_planning.hpp"
 #include "engine/pipeline/validation.hpp"
 #include "engine/services/explanation.hpp"
 #include "engine/robot/urdf_loader.hpp"
@@ -33,19 +34,6 @@ PointCloud toWorld(const Frame& frame) {
   world.width = world.points.size();
   world.height = 1;
   return world;
-}
-
-Pose prePickPose(const Grasp& grasp) {
-  return grasp.tcpPose * Eigen::Translation3d(0, 0, -grasp.approachDistance);
-}
-
-/// The pre-pick pose raised along the bin's vertical until the TCP is `clearance` above the rim.
-Pose abovePickPose(const Grasp& grasp, const cell::Bin& bin, double clearance) {
-  Pose pose = prePickPose(grasp);
-  Eigen::Vector3d inBin = bin.pose.inverse() * pose.translation();
-  inBin.z() = std::max(inBin.z(), bin.innerSize.z() + clearance);
-  pose.translation() = bin.pose * inBin;
-  return pose;
 }
 
 }  // namespace
@@ -516,42 +504,12 @@ void PipelineRunner::judgePick(CycleContext& ctx, std::optional<std::int64_t> gr
 Result<std::vector<PipelineRunner::PlannedStep>> PipelineRunner::planSequence(
     const Grasp& grasp, const std::vector<double>& start, const PointCloud* sceneCloud,
     double& planSeconds) {
+  // The steps' goals and requests are pipeline scripts' too (engine/pipeline/step_planning).
+  auto planned = planSteps(*planner_, spec_.steps, grasp, start, cell_, spec_.cycle, sceneCloud,
+                           stopSource_.get_token(), planSeconds);
+  if (!planned) return std::unexpected(planned.error());
   std::vector<PlannedStep> plan;
-  std::vector<double> from = start;
-  bool carrying = false;
-  for (const auto& step : spec_.steps) {
-    MotionRequest request;
-    request.start = from;
-    request.type = step.motion;
-    // The speed override is the controller's (set at connect), as on a teach pendant: plans use
-    // the robot's full limits and the controller slows them down.
-    request.budget = std::chrono::milliseconds(spec_.cycle.planningBudgetMs);
-    request.targetObjectId = grasp.objectId;
-    request.targetPartPose = grasp.tcpPose * grasp.partInTcp;
-    request.sceneCloud = carrying ? nullptr : sceneCloud;
-    if (carrying) request.attachedPartInTcp = grasp.partInTcp;
-    switch (step.target) {
-      case StepTarget::Home: request.goal = cell_.homeJoints; break;
-      case StepTarget::Drop: request.goal = cell_.dropJoints; break;
-      case StepTarget::AbovePick:
-        request.goal = abovePickPose(grasp, cell_.bin, spec_.cycle.binClearance);
-        break;
-      case StepTarget::PrePick: request.goal = prePickPose(grasp); break;
-      case StepTarget::Pick: request.goal = grasp.tcpPose; break;
-      case StepTarget::PostPick: request.goal = prePickPose(grasp); break;
-    }
-    const auto t0 = Clock::now();
-    auto trajectory = planner_->plan(request, stopSource_.get_token());
-    planSeconds += secondsSince(t0);
-    if (!trajectory)
-      return fail(trajectory.error().code, "step '" + step.name + "': " + trajectory.error().message);
-    if (trajectory->empty())
-      return fail(ErrorCode::PlanningFailed, "step '" + step.name + "': the planner returned an empty trajectory");
-    from = trajectory->points.back().positions;
-    plan.push_back({&step, std::make_shared<const JointTrajectory>(std::move(*trajectory))});
-    if (step.tool == StepTool::Grip) carrying = true;
-    if (step.tool == StepTool::Release) carrying = false;
-  }
+  for (auto& p : *planned) plan.push_back({p.step, std::move(p.trajectory)});
   return plan;
 }
 

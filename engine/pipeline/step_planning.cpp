@@ -53,6 +53,7 @@ Result<std::vector<PlannedStep>> planSteps(PathPlanning& planner,
     // the robot's full limits and the controller slows them down.
     request.budget = std::chrono::milliseconds(cycle.planningBudgetMs);
     request.targetObjectId = grasp.objectId;
+    request.targetPartPose = grasp.tcpPose * grasp.partInTcp;
     request.sceneCloud = carrying ? nullptr : sceneCloud;
     if (carrying) request.attachedPartInTcp = grasp.partInTcp;
     request.goal = stepGoal(step, grasp, cell, cycle);
