@@ -26,6 +26,7 @@ add_library(pdk_engine SHARED
   params/schema.cpp
   services/service.cpp
   plugin/registry.cpp
+  plugin/device_info.cpp
   plugin/plugin_paths.cpp
   cell/cell_json.cpp
   sim/simulated_cell.cpp

@@ -1,5 +1,5 @@
 # pdk-wizard: the integrator's GUI that builds a cell and writes the pipeline archive.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Xml)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Xml Concurrent)
 
 # The wizard's logic without main(): the tests link it too.
 add_library(pdk_wizard_lib STATIC
@@ -18,9 +18,11 @@ add_library(pdk_wizard_lib STATIC
   pages/steps_page.cpp
   pages/tool_page.cpp
   pages/reach_panel.cpp
+  pages/device_test_panel.cpp
+  device_check.cpp
 )
 set_target_properties(pdk_wizard_lib PROPERTIES AUTOMOC ON)
-target_link_libraries(pdk_wizard_lib PUBLIC pdk_gui_widgets pdk_gui_view pdk_engine pdk_io Qt6::Widgets Qt6::Xml)
+target_link_libraries(pdk_wizard_lib PUBLIC pdk_gui_widgets pdk_gui_view pdk_engine pdk_io Qt6::Widgets Qt6::Xml Qt6::Concurrent)
 target_compile_definitions(pdk_wizard_lib PRIVATE PDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(pdk_wizard_lib PRIVATE -Wall -Wextra)
 

@@ -7,7 +7,9 @@
 #include <QVBoxLayout>
 
 #include "app/widgets/schema_form.hpp"
+#include "engine/plugin/device_info.hpp"
 #include "engine/plugin/registry.hpp"
+#include "wizard/pages/device_test_panel.hpp"
 
 namespace pdk::wizard {
 namespace {
@@ -56,7 +58,14 @@ ServicesPage::ServicesPage(Document& doc, ScenePanel& scene, const plugin::Regis
     row.form->setObjectName(QString::fromStdString("form_" + std::string(toKey(s))));
     column->addWidget(row.combo);
     column->addWidget(row.description);
+    row.test = new DeviceTestPanel(registry_, [this, s] {
+      const Row& r = rows_.at(s);
+      return DeviceTestPanel::Request{s, r.combo->currentData().toString().toStdString(),
+                                      r.form->values(), doc_.cell(), doc_.dataDir()};
+    });
+    row.test->setObjectName(QString::fromStdString("device_test_" + std::string(toKey(s))));
     column->addWidget(row.form);
+    column->addWidget(row.test);
     layout->addWidget(box);
     rows_[s] = row;
     connect(row.combo, &QComboBox::activated, this, [this, s] { onChosen(s); });
@@ -95,6 +104,12 @@ void ServicesPage::showBinding(ServiceType s) {
                                 : (name.isEmpty() ? (s == ServiceType::Capture2D ? tr("Not used.") : QString())
                                                   : tr("This plugin is not loaded.")));
   row.form->setVisible(impl != nullptr);
+  const bool device = impl != nullptr && plugin::isDevice(*impl);
+  if (row.test->property("implementation").toString() != name) {
+    row.test->clear();
+    row.test->setProperty("implementation", name);
+  }
+  row.test->setVisible(device);
   if (impl) {
     const json params = it->second.params;
     if (row.form->property("implementation").toString() != name) {

@@ -18,6 +18,8 @@ class SchemaForm;
 
 namespace pdk::wizard {
 
+class DeviceTestPanel;
+
 /// For each service a choice among the loaded implementations (virtual or real) and its
 /// parameters in a form generated from the implementation's schema.
 class ServicesPage : public Page {
@@ -36,6 +38,8 @@ class ServicesPage : public Page {
   bool choose(ServiceType service, const QString& implementation);
   QComboBox* implementationBox(ServiceType service) const { return rows_.at(service).combo; }
   gui::SchemaForm* form(ServiceType service) const { return rows_.at(service).form; }
+  /// The "Test connection" button and its result, shown for devices only (plugin::isDevice).
+  DeviceTestPanel* deviceTest(ServiceType service) const { return rows_.at(service).test; }
 
   /// Translated name of a service ("3D capture", ...).
   static QString serviceName(ServiceType service);
@@ -45,6 +49,7 @@ class ServicesPage : public Page {
     QComboBox* combo = nullptr;
     QLabel* description = nullptr;
     gui::SchemaForm* form = nullptr;
+    DeviceTestPanel* test = nullptr;
   };
   void onChosen(ServiceType service);
   void onParamsEdited(ServiceType service);

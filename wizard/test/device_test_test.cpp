@@ -1,0 +1,160 @@
+// The services page's "Test connection" for device plugins, against `pdk robot-sim` on loopback:
+// a robot that answers is reported connected with its joints, a closed port is reported not
+// connected naming the address and what to check, and virtual plugins get no button.
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
+#include <QComboBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "app/widgets/schema_form.hpp"
+#include "engine/archive/archive.hpp"
+#include "engine/plugin/registry.hpp"
+#include "tests/devices/robot_sim_process.hpp"
+#include "wizard/pages/device_test_panel.hpp"
+#include "wizard/pages/services_page.hpp"
+#include "wizard/wizard_window.hpp"
+
+using namespace pdk;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A port on 127.0.0.1 where nothing listens (taken from the system, then closed again).
+int closedPort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof address;
+  int port = 1;
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0 &&
+      ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length) == 0)
+    port = ntohs(address.sin_port);
+  ::close(fd);
+  return port;
+}
+
+}  // namespace
+
+class DeviceTestTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QCoreApplication::setOrganizationName("PickingDK-test");
+    registry_.loadDirectory(PDK_PLUGIN_DIR);
+    QVERIFY2(registry_.find(ServiceType::RobotControl, "SocketRobotControl"),
+             "the SocketRobotControl plugin is not built");
+    demo_ = fs::path(dir_.path().toStdString()) / "demo.pdk";
+    auto packed = archive::packDirectory(fs::path(PDK_SOURCE_DIR) / "resources/cells/demo", demo_,
+                                         &registry_);
+    QVERIFY2(packed.has_value(), packed ? "" : packed.error().message.c_str());
+  }
+
+  void virtualPluginsHaveNoTestButton() {
+    wizard::WizardWindow w(registry_);
+    auto* page = openServices(w);
+    QVERIFY(page);
+    QCOMPARE(page->implementationBox(ServiceType::RobotControl)->currentData().toString(),
+             QString("VirtualRobotControl"));
+    QVERIFY(!page->deviceTest(ServiceType::RobotControl)->isVisible());
+    QVERIFY(!page->deviceTest(ServiceType::Localization)->isVisible());
+    QVERIFY(page->choose(ServiceType::RobotControl, "SocketRobotControl"));
+    QVERIFY(page->deviceTest(ServiceType::RobotControl)->isVisible());
+  }
+
+  void aRobotThatAnswersIsConnected() {
+    std::string problem;
+    auto sim = test_devices::RobotSim::start(
+        (fs::path(PDK_SOURCE_DIR) / "resources/cells/demo").string(), {}, problem);
+    QVERIFY2(sim, problem.c_str());
+    wizard::WizardWindow w(registry_);
+    auto* page = openServices(w);
+    QVERIFY(page);
+    auto* test = choosePort(page, sim->port());
+    QVERIFY(test);
+    QTest::mouseClick(test->button(), Qt::LeftButton);
+    QVERIFY(!test->button()->isEnabled());  // the GUI runs on while the test connects
+    QVERIFY(test->running());
+    QTRY_VERIFY_WITH_TIMEOUT(!test->running() && test->button()->isEnabled(), 20000);
+    const QString text = test->resultLabel()->text();
+    const QString where = QString("SocketRobotControl at 127.0.0.1:%1").arg(sim->port());
+    QVERIFY2(text.startsWith("Connected to " + where + " (6 joints at ["), qPrintable(text));
+    // The test disconnected again: a new connection (the wizard's or anyone's) is served.
+    QTest::mouseClick(test->button(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!test->running() && test->button()->isEnabled(), 20000);
+    QVERIFY2(test->resultLabel()->text().startsWith("Connected to " + where), qPrintable(text));
+    screenshot(w, page, "device_test_connected.png");
+  }
+
+  void aClosedPortSaysWhereAndWhatToCheck() {
+    wizard::WizardWindow w(registry_);
+    auto* page = openServices(w);
+    QVERIFY(page);
+    const int port = closedPort();
+    auto* test = choosePort(page, port);
+    QVERIFY(test);
+    QSignalSpy finished(test, &wizard::DeviceTestPanel::finished);
+    QTest::mouseClick(test->button(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!test->running() && test->button()->isEnabled(), 20000);
+    QCOMPARE(finished.count(), 1);
+    QCOMPARE(finished.at(0).at(0).toBool(), false);
+    const QString text = test->resultLabel()->text();
+    QVERIFY2(text.startsWith(QString("Not connected: SocketRobotControl at 127.0.0.1:%1").arg(port)),
+             qPrintable(text));
+    QVERIFY2(text.contains("check that the robot controller is on") && text.contains("test again"),
+             qPrintable(text));
+    screenshot(w, page, "device_test_failed.png");
+  }
+
+ private:
+  wizard::ServicesPage* openServices(wizard::WizardWindow& w) {
+    w.setInteractive(false);
+    w.resize(1400, 900);
+    w.show();
+    if (!QTest::qWaitForWindowExposed(&w) || !w.openFile(demo_)) return nullptr;
+    auto* page = w.page<wizard::ServicesPage>();
+    for (int i = 0; page && i < w.pageCount(); ++i)
+      if (w.page(i) == page) return w.goTo(i) ? page : nullptr;
+    return nullptr;
+  }
+
+  /// SocketRobotControl as the robot, its form set to 127.0.0.1:port; its test panel.
+  wizard::DeviceTestPanel* choosePort(wizard::ServicesPage* page, int port) {
+    if (!page->choose(ServiceType::RobotControl, "SocketRobotControl")) return nullptr;
+    auto* form = page->form(ServiceType::RobotControl);
+    auto values = form->values();
+    values["host"] = "127.0.0.1";
+    values["port"] = port;
+    form->setValues(values);
+    if (form->values().value("port", 0) != port) return nullptr;
+    auto* test = page->deviceTest(ServiceType::RobotControl);
+    return test && test->isVisible() ? test : nullptr;
+  }
+
+  /// PDK_TEST_SCREENSHOTS=DIR keeps a picture of the robot's form and the result, for the docs.
+  void screenshot(wizard::WizardWindow& w, wizard::ServicesPage* page, const QString& name) {
+    const QString shots = qEnvironmentVariable("PDK_TEST_SCREENSHOTS");
+    if (shots.isEmpty()) return;
+    auto* test = page->deviceTest(ServiceType::RobotControl);
+    if (auto* scroll = page->findChild<QScrollArea*>()) scroll->ensureWidgetVisible(test, 50, 200);
+    QTest::qWait(100);
+    QVERIFY(w.grab().save(shots + "/" + name));
+  }
+
+  plugin::Registry registry_;
+  QTemporaryDir dir_;
+  fs::path demo_;
+};
+
+QTEST_MAIN(DeviceTestTest)
+#include "device_test_test.moc"
