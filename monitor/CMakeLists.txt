@@ -18,6 +18,7 @@ add_library(pdk_monitor_core STATIC
   replay_panel.cpp
   script_trust_dialog.cpp
   script_process.cpp
+  device_panel.cpp
   monitor_window.cpp)
 set_target_properties(pdk_monitor_core PROPERTIES AUTOMOC ON)
 target_link_libraries(pdk_monitor_core PUBLIC pdk_engine pdk_io pdk_gui_view Qt6::Widgets Qt6::Concurrent)

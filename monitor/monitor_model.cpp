@@ -45,6 +45,10 @@ QString describe(const pipeline::Event& e) {
           .arg(QString::fromStdString(e.message));
     case EventType::Log:
       return QString::fromStdString(e.message);
+    case EventType::DeviceState:
+      return QStringLiteral("device %1 (%2): %3")
+          .arg(QString::fromStdString(e.deviceName), QString::fromStdString(e.device),
+               QString::fromStdString(e.message));
   }
   return {};
 }

@@ -22,6 +22,7 @@
 #include "engine/archive/archive.hpp"
 #include "engine/archive/script_trust.hpp"
 #include "app/view/scene_view.hpp"
+#include "monitor/device_panel.hpp"
 #include "monitor/event_log_panel.hpp"
 #include "monitor/frame_image.hpp"
 #include "monitor/replay_panel.hpp"
@@ -65,6 +66,7 @@ MonitorWindow::MonitorWindow(std::shared_ptr<const plugin::Registry> registry, Q
 
   connect(session_.get(), &EngineSession::engineEvent, &model_, &MonitorModel::onEvent);
   connect(session_.get(), &EngineSession::engineEvent, twin_, &TwinController::onEvent);
+  connect(session_.get(), &EngineSession::engineEvent, devices_, &DevicePanel::onEvent);
   connect(session_.get(), &EngineSession::engineEvent, this, [this](const pipeline::Event& e) {
     if (e.type == pipeline::EventType::FrameCaptured && e.frame) image_->showFrame(*e.frame);
   });
@@ -119,6 +121,8 @@ void MonitorWindow::buildUi() {
   layout->addWidget(buildTopBar());
   layout->addWidget(buildControls());
   layout->addWidget(buildFaultBanner());
+  devices_ = new DevicePanel(central);
+  layout->addWidget(devices_);
 
   auto* split = new QSplitter(Qt::Horizontal, central);
   view_ = new gui::SceneView(split);
@@ -286,6 +290,7 @@ Status MonitorWindow::openArchive(const std::filesystem::path& archive,
     }
   }
   twin_->setSimulation(nullptr);
+  devices_->clear();
   if (auto status = session_->open(archive, options); !status) {
     message(tr("Cannot open '%1': %2")
                 .arg(QString::fromStdString(archive.string()),

@@ -27,6 +27,7 @@ class CellScene;
 
 namespace pdk::monitor {
 
+class DevicePanel;
 class EventLogPanel;
 class FrameImagePanel;
 class ReplayPanel;
@@ -71,6 +72,7 @@ class MonitorWindow : public QMainWindow {
   StatisticsPanel& statistics() { return *statistics_; }
   EventLogPanel& eventLog() { return *log_; }
   FrameImagePanel& frameImage() { return *image_; }
+  DevicePanel& devices() { return *devices_; }
   /// The top bar as text: "state | cycle N | picks ..." (for tests and the window title).
   QString topBarText() const;
   /// Shows a panel: "statistics", "log", "image" or "replay".
@@ -112,6 +114,7 @@ class MonitorWindow : public QMainWindow {
   QLabel* counters_ = nullptr;
   QLabel* recordingLabel_ = nullptr;
   QLabel* message_ = nullptr;
+  DevicePanel* devices_ = nullptr;
   QPushButton* start_ = nullptr;
   QPushButton* pause_ = nullptr;
   QPushButton* step_ = nullptr;

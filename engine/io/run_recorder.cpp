@@ -85,6 +85,11 @@ Json RunRecorder::eventJson(const pipeline::Event& e) {
       if (e.frame)
         j["frame"] = Json{{"sequence", e.frame->sequence}, {"timestamp", e.frame->timestamp}};
       break;
+    case EventType::DeviceState:
+      j["device"] = e.device;
+      j["device_name"] = e.deviceName;
+      j["link"] = pipeline::toString(e.link);
+      break;
     default:
       break;
   }

@@ -40,8 +40,19 @@ std::string_view toString(EventType type) {
     case EventType::Fault: return "fault";
     case EventType::CycleFinished: return "cycle_finished";
     case EventType::Log: return "log";
+    case EventType::DeviceState: return "device_state";
   }
   return "log";
+}
+
+std::string_view toString(DeviceLink link) {
+  switch (link) {
+    case DeviceLink::NotConnected: return "not_connected";
+    case DeviceLink::Connecting: return "connecting";
+    case DeviceLink::Connected: return "connected";
+    case DeviceLink::Lost: return "lost";
+  }
+  return "not_connected";
 }
 
 }  // namespace pdk::pipeline

@@ -22,6 +22,9 @@ enum class CycleState { Idle, Running, Paused, Stopping, Faulted };
 /// What the cell is doing right now (the monitor's top bar).
 enum class Activity { None, Capturing, Localizing, Grasping, Planning, Moving, Picking, Dropping };
 
+/// The link of a device service (one that talks to hardware: plugin::isDevice).
+enum class DeviceLink { NotConnected, Connecting, Connected, Lost };
+
 /// Kinds of event.
 enum class EventType {
   StateChanged,      ///< `state` holds the new state
@@ -34,12 +37,14 @@ enum class EventType {
   StepExecuted,      ///< `step`, `seconds` (duration on the robot's clock)
   Fault,             ///< `error`, `message` says what the operator can do
   CycleFinished,     ///< `message` holds the outcome
-  Log                ///< `message`
+  Log,               ///< `message`
+  DeviceState        ///< `device`, `deviceName`, `link`; `message` in plain words, `error` if any
 };
 
 std::string_view toString(CycleState state);
 std::string_view toString(Activity activity);
 std::string_view toString(EventType type);
+std::string_view toString(DeviceLink link);
 
 /// One event; only the fields its type names are set.
 struct Event {
@@ -56,6 +61,9 @@ struct Event {
   std::optional<Grasp> grasp;
   std::shared_ptr<const JointTrajectory> trajectory;
   std::optional<Error> error;
+  std::string device;      ///< DeviceState: the service key ("robot_control", "capture3d", ...)
+  std::string deviceName;  ///< DeviceState: "<plugin> at <address>"
+  DeviceLink link = DeviceLink::NotConnected;
 };
 
 /// Receives events; called on the engine's thread, so GUI observers must queue them.

@@ -6,6 +6,7 @@
 
 #include "engine/core/text.hpp"
 #include "engine/perception/bin_floor.hpp"
+#include "engine/plugin/device_info.hpp"
 #include "engine/pipeline/step_planning.hpp"
 #include "engine/pipeline/validation.hpp"
 #include "engine/services/explanation.hpp"
@@ -62,6 +63,7 @@ PipelineRunner::PipelineRunner(std::shared_ptr<const plugin::Registry> registry)
 PipelineRunner::~PipelineRunner() {
   stopSource_.request_stop();
   discardCaptureAhead();
+  observers_.clear();  // the observers' owners may be gone already: the last events go nowhere
   disconnect();
 }
 
@@ -116,6 +118,7 @@ Status PipelineRunner::load(const cell::Cell& cell, const PipelineSpec& spec,
   disconnect();
   loaded_ = false;
   services_.clear();
+  devices_.clear();
 
   const auto issues = validatePipeline(spec, *registry_, cell);
   if (!issues.empty())
@@ -154,6 +157,8 @@ Status PipelineRunner::load(const cell::Cell& cell, const PipelineSpec& spec,
                                            binding.plugin + "' failed: " + status.error().message);
     instances[type] = *instance;
     services_.push_back(*instance);
+    if (plugin::isDevice(*impl))
+      devices_.push_back({type, *instance, binding.plugin, plugin::deviceAddress(*impl, params)});
   }
   if (!instances.contains(ServiceType::Capture2D) && spec.services.contains(ServiceType::Capture2D))
     instances[ServiceType::Capture2D] = instances[ServiceType::Capture3D];
@@ -191,6 +196,7 @@ Status PipelineRunner::load(const cell::Cell& cell, const PipelineSpec& spec,
   clock_ = 0;
   loaded_ = true;
   setState(CycleState::Idle);
+  for (auto& device : devices_) setDeviceLink(device, DeviceLink::NotConnected, "not connected yet");
   return {};
 }
 
@@ -198,10 +204,16 @@ Status PipelineRunner::connect() {
   if (!loaded_) return fail(ErrorCode::InvalidInput, "no pipeline is loaded");
   if (connected_) return {};
   for (const auto& service : services_) {
+    auto device = std::find_if(devices_.begin(), devices_.end(),
+                               [&](const Device& d) { return d.instance == service; });
+    if (device != devices_.end()) setDeviceLink(*device, DeviceLink::Connecting, "connecting");
     if (auto status = service->connect(stopSource_.get_token()); !status) {
+      if (device != devices_.end())
+        setDeviceLink(*device, DeviceLink::NotConnected, status.error().message, status.error());
       disconnect();
       return status;
     }
+    if (device != devices_.end()) setDeviceLink(*device, DeviceLink::Connected, "connected");
   }
   connected_ = true;
   if (auto status = robot_->setSpeedOverride(spec_.cycle.speedOverride); !status) return status;
@@ -213,6 +225,69 @@ void PipelineRunner::disconnect() {
   if (!connected_) return;
   for (auto it = services_.rbegin(); it != services_.rend(); ++it) (*it)->disconnect();
   connected_ = false;
+  for (auto& device : devices_)
+    if (device.link != DeviceLink::NotConnected)
+      setDeviceLink(device, DeviceLink::NotConnected, "disconnected");
+}
+
+void PipelineRunner::setDeviceLink(Device& device, DeviceLink link, std::string message,
+                                   std::optional<Error> error) {
+  device.link = link;
+  Event e;
+  e.type = EventType::DeviceState;
+  e.device = std::string(toKey(device.type));
+  e.link = link;
+  e.deviceName = device.plugin + " at " + device.address;
+  e.message = std::move(message);
+  e.error = std::move(error);
+  emit(std::move(e));
+}
+
+void PipelineRunner::noteLinkError(ServiceType type, const Error& error) {
+  if (error.code != ErrorCode::NotConnected && error.code != ErrorCode::Timeout &&
+      error.code != ErrorCode::NotFound)
+    return;
+  auto device = std::find_if(devices_.begin(), devices_.end(), [&](const Device& d) {
+    return error.message.find(d.plugin) != std::string::npos;
+  });
+  if (device == devices_.end())
+    device = std::find_if(devices_.begin(), devices_.end(),
+                          [&](const Device& d) { return d.type == type; });
+  if (device == devices_.end() || device->link == DeviceLink::Lost) return;
+  const std::string where = device->plugin + " at " + device->address;
+  std::string message;
+  switch (device->type) {
+    case ServiceType::RobotControl:
+      message = "Robot link lost: " + where +
+                " stopped answering. Check the cable and the robot program, then reset and press Start.";
+      break;
+    case ServiceType::GripperControl:
+      message = "Gripper link lost: " + where +
+                " stopped answering. Check the cable and the PLC or bus coupler, then reset and "
+                "press Start.";
+      break;
+    default:
+      message = "Camera link lost: " + where +
+                " stopped answering. Check the camera's cable and power, then reset and press Start.";
+      break;
+  }
+  setDeviceLink(*device, DeviceLink::Lost, std::move(message), error);
+}
+
+Status PipelineRunner::reconnectLostDevices() {
+  for (auto& device : devices_) {
+    if (device.link != DeviceLink::Lost) continue;
+    setDeviceLink(device, DeviceLink::Connecting, "connecting again");
+    if (auto status = device.instance->connect(stopSource_.get_token()); !status) {
+      setDeviceLink(device, DeviceLink::Lost,
+                    device.plugin + " at " + device.address + " still does not answer (" +
+                        status.error().message + ")",
+                    status.error());
+      return status;
+    }
+    setDeviceLink(device, DeviceLink::Connected, "connected again");
+  }
+  return {};
 }
 
 void PipelineRunner::pause() {
@@ -378,6 +453,7 @@ bool PipelineRunner::perceive(CycleContext& ctx) {
       ctx.report.outcome = CycleOutcome::Aborted;
       return false;
     }
+    noteLinkError(ServiceType::Capture3D, frame.error());
     fault(ctx.report, frame.error(), "Check the camera's connection and trigger, then reset.");
     return false;
   }
@@ -517,6 +593,7 @@ bool PipelineRunner::chooseGrasp(CycleContext& ctx) {
   setActivity(Activity::Grasping);
   auto state = robot_->jointState();
   if (!state) {
+    noteLinkError(ServiceType::RobotControl, state.error());
     fault(ctx.report, state.error(), "Check the robot controller link, then reset.");
     return false;
   }
@@ -602,6 +679,7 @@ bool PipelineRunner::act(CycleContext& ctx) {
         ctx.report.message = "aborted during step '" + step.name + "'";
         return false;
       }
+      noteLinkError(ServiceType::RobotControl, executed.error());
       fault(ctx.report, executed.error(),
             "The robot stopped during '" + step.name + "'. Check the robot, move it clear, then reset.");
       return false;
@@ -650,6 +728,7 @@ bool PipelineRunner::act(CycleContext& ctx) {
           emit(std::move(e));
           return false;
         }
+        noteLinkError(ServiceType::GripperControl, result.error());
         fault(ctx.report, result.error(), "Check the gripper's supply and connection, then reset.");
         return false;
       }
@@ -692,6 +771,9 @@ CycleReport PipelineRunner::runCycle() {
       fault(ctx.report, status.error(), "Check the service connections, then reset.");
       return ctx.report;
     }
+  } else if (auto status = reconnectLostDevices(); !status) {
+    fault(ctx.report, status.error(), "Check the device's cable and power, then reset and press Start.");
+    return ctx.report;
   }
   ++cycle_;
   ctx.report.cycle = cycle_;

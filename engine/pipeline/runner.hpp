@@ -92,6 +92,23 @@ class PipelineRunner {
   bool waitIfPaused();
   void fault(CycleReport& report, const Error& error, const std::string& whatToDo);
 
+  /// A service that talks to hardware (plugin::isDevice) and the state of its link, which the
+  /// runner reports in DeviceState events.
+  struct Device {
+    ServiceType type = ServiceType::RobotControl;
+    std::shared_ptr<Service> instance;
+    std::string plugin;
+    std::string address;
+    DeviceLink link = DeviceLink::NotConnected;
+  };
+  void setDeviceLink(Device& device, DeviceLink link, std::string message,
+                     std::optional<Error> error = {});
+  /// A device call failed: a link error (not connected, time-out, not found) marks the device
+  /// whose name the error gives (else the one serving `type`) lost.
+  void noteLinkError(ServiceType type, const Error& error);
+  /// Connects the devices whose link was lost again (a cycle after the operator's reset).
+  Status reconnectLostDevices();
+
   /// Captures a frame (3D, plus 2D from a second device), retrying a time-out once.
   Result<Frame> captureFrame(std::stop_token stop);
   bool perceive(CycleContext& ctx);
@@ -132,6 +149,7 @@ class PipelineRunner {
   std::shared_ptr<RobotControl> robot_;
   std::shared_ptr<GripperControl> gripper_;
   std::vector<std::shared_ptr<Service>> services_;  ///< unique instances, in connect order
+  std::vector<Device> devices_;  ///< the services of services_ that are devices
 
   std::vector<EventObserver> observers_;
   std::atomic<CycleState> state_{CycleState::Idle};

@@ -75,6 +75,7 @@ class RobotSim {
   }
 
   ~RobotSim() {
+    if (pid_ < 0) return;
     ::kill(pid_, SIGTERM);
     for (int i = 0; i < 60; ++i) {
       if (::waitpid(pid_, nullptr, WNOHANG) == pid_) return;
@@ -85,6 +86,15 @@ class RobotSim {
   }
 
   int port() const { return port_; }
+
+  /// Kills the simulator at once (SIGKILL: a controller that loses power or a pulled cable, no
+  /// goodbye on the link) and waits for it to end.
+  void killNow() {
+    if (pid_ < 0) return;
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
 
  private:
   explicit RobotSim(pid_t pid) : pid_(pid) {}
