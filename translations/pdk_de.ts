@@ -418,6 +418,45 @@
     </message>
 </context>
 <context>
+    <name>pdk::monitor::DevicePanel</name>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>Gripper</source>
+        <translation>Greifer</translation>
+    </message>
+    <message>
+        <source>3D camera</source>
+        <translation>3D-Kamera</translation>
+    </message>
+    <message>
+        <source>2D camera</source>
+        <translation>2D-Kamera</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Devices&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Geräte&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation>verbunden</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>verbindet</translation>
+    </message>
+    <message>
+        <source>lost</source>
+        <translation>verloren</translation>
+    </message>
+    <message>
+        <source>not connected</source>
+        <translation>nicht verbunden</translation>
+    </message>
+</context>
+<context>
     <name>pdk::monitor::EventLogPanel</name>
     <message>
         <source>All events</source>
@@ -609,6 +648,30 @@
         <source>The cell is still ending its cycle; try again in a moment</source>
         <translation>Die Zelle beendet noch ihren Zyklus; versuchen Sie es gleich noch einmal</translation>
     </message>
+    <message>
+        <source>The pipeline script ended</source>
+        <translation>Das Pipeline-Skript ist beendet</translation>
+    </message>
+    <message>
+        <source>The pipeline script stopped (exit code %1): see the Script tab</source>
+        <translation>Das Pipeline-Skript wurde abgebrochen (Exit-Code %1): siehe Reiter Skript</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; was not opened: its pipeline script was not trusted</source>
+        <translation>&apos;%1&apos; wurde nicht geöffnet: seinem Pipeline-Skript wurde nicht vertraut</translation>
+    </message>
+    <message>
+        <source>Script</source>
+        <translation>Skript</translation>
+    </message>
+    <message>
+        <source>PickingDK Monitor - pipeline script of %1</source>
+        <translation>PickingDK Monitor - Pipeline-Skript von %1</translation>
+    </message>
+    <message>
+        <source>Running the pipeline script of &apos;%1&apos; (its own process; the 3D view does not follow it)</source>
+        <translation>Das Pipeline-Skript von &apos;%1&apos; läuft (eigener Prozess; die 3D-Ansicht folgt ihm nicht)</translation>
+    </message>
 </context>
 <context>
     <name>pdk::monitor::ParamsEditor</name>
@@ -703,6 +766,36 @@
     </message>
 </context>
 <context>
+    <name>pdk::monitor::ScriptProcess</name>
+    <message>
+        <source>a pipeline script is running already</source>
+        <translation>ein Pipeline-Skript läuft bereits</translation>
+    </message>
+    <message>
+        <source>cannot start &apos;%1&apos; for the pipeline script: %2</source>
+        <translation>&apos;%1&apos; für das Pipeline-Skript kann nicht gestartet werden: %2</translation>
+    </message>
+</context>
+<context>
+    <name>pdk::monitor::ScriptTrustDialog</name>
+    <message>
+        <source>Run the archive&apos;s pipeline script?</source>
+        <translation>Das Pipeline-Skript des Archivs ausführen?</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; holds a pipeline script, &lt;tt&gt;pipeline.py&lt;/tt&gt;. It runs with your rights, like any program: trust it only when you have read it and know where the archive comes from. A changed script has another SHA-256 and is asked about again.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; enthält ein Pipeline-Skript, &lt;tt&gt;pipeline.py&lt;/tt&gt;. Es läuft wie jedes Programm mit Ihren Rechten: Vertrauen Sie ihm nur, wenn Sie es gelesen haben und wissen, woher das Archiv kommt. Ein geändertes Skript hat einen anderen SHA-256 und wird erneut abgefragt.</translation>
+    </message>
+    <message>
+        <source>SHA-256 of pipeline.py:</source>
+        <translation>SHA-256 von pipeline.py:</translation>
+    </message>
+    <message>
+        <source>Trust and run</source>
+        <translation>Vertrauen und ausführen</translation>
+    </message>
+</context>
+<context>
     <name>pdk::monitor::StatisticsPanel</name>
     <message>
         <source>Cycle</source>
@@ -751,6 +844,25 @@
     <message>
         <source> | compute %1 s</source>
         <translation> | Rechenzeit %1 s</translation>
+    </message>
+</context>
+<context>
+    <name>pdk::wizard::DeviceTestPanel</name>
+    <message>
+        <source>Test connection</source>
+        <translation>Verbindung testen</translation>
+    </message>
+    <message>
+        <source>Connects to the device with the parameters above, reads its state and disconnects again.</source>
+        <translation>Verbindet sich mit den Parametern oben mit dem Gerät, liest seinen Zustand und trennt die Verbindung wieder.</translation>
+    </message>
+    <message>
+        <source>Not connected: the device did not answer within %1 s. Check that it is on and wired and its address above, then test again.</source>
+        <translation>Nicht verbunden: Das Gerät hat nicht innerhalb von %1 s geantwortet. Prüfen Sie, ob es eingeschaltet und verkabelt ist und seine Adresse oben stimmt, und testen Sie dann erneut.</translation>
+    </message>
+    <message>
+        <source>Connecting to %1 at %2 ...</source>
+        <translation>Verbinde mit %1 unter %2 …</translation>
     </message>
 </context>
 <context>

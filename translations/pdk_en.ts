@@ -418,6 +418,45 @@
     </message>
 </context>
 <context>
+    <name>pdk::monitor::DevicePanel</name>
+    <message>
+        <source>Robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gripper</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>3D camera</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>2D camera</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Devices&lt;/b&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lost</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>pdk::monitor::EventLogPanel</name>
     <message>
         <source>All events</source>
@@ -609,6 +648,30 @@
         <source>The cell is still ending its cycle; try again in a moment</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The pipeline script ended</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The pipeline script stopped (exit code %1): see the Script tab</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; was not opened: its pipeline script was not trusted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PickingDK Monitor - pipeline script of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Running the pipeline script of &apos;%1&apos; (its own process; the 3D view does not follow it)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>pdk::monitor::ParamsEditor</name>
@@ -702,6 +765,36 @@
     </message>
 </context>
 <context>
+    <name>pdk::monitor::ScriptProcess</name>
+    <message>
+        <source>a pipeline script is running already</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot start &apos;%1&apos; for the pipeline script: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>pdk::monitor::ScriptTrustDialog</name>
+    <message>
+        <source>Run the archive&apos;s pipeline script?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; holds a pipeline script, &lt;tt&gt;pipeline.py&lt;/tt&gt;. It runs with your rights, like any program: trust it only when you have read it and know where the archive comes from. A changed script has another SHA-256 and is asked about again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SHA-256 of pipeline.py:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trust and run</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>pdk::monitor::StatisticsPanel</name>
     <message>
         <source>Cycle</source>
@@ -749,6 +842,25 @@
     </message>
     <message>
         <source> | compute %1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>pdk::wizard::DeviceTestPanel</name>
+    <message>
+        <source>Test connection</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connects to the device with the parameters above, reads its state and disconnects again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not connected: the device did not answer within %1 s. Check that it is on and wired and its address above, then test again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connecting to %1 at %2 ...</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

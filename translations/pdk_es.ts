@@ -418,6 +418,45 @@
     </message>
 </context>
 <context>
+    <name>pdk::monitor::DevicePanel</name>
+    <message>
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <source>Gripper</source>
+        <translation>Garra</translation>
+    </message>
+    <message>
+        <source>3D camera</source>
+        <translation>Cámara 3D</translation>
+    </message>
+    <message>
+        <source>2D camera</source>
+        <translation>Cámara 2D</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Devices&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Dispositivos&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation>conectado</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>conectando</translation>
+    </message>
+    <message>
+        <source>lost</source>
+        <translation>perdido</translation>
+    </message>
+    <message>
+        <source>not connected</source>
+        <translation>no conectado</translation>
+    </message>
+</context>
+<context>
     <name>pdk::monitor::EventLogPanel</name>
     <message>
         <source>All events</source>
@@ -609,6 +648,30 @@
         <source>The cell is still ending its cycle; try again in a moment</source>
         <translation>La celda aún está terminando su ciclo; inténtelo de nuevo en un momento</translation>
     </message>
+    <message>
+        <source>The pipeline script ended</source>
+        <translation>El script de pipeline ha terminado</translation>
+    </message>
+    <message>
+        <source>The pipeline script stopped (exit code %1): see the Script tab</source>
+        <translation>El script de pipeline se detuvo (código de salida %1): vea la pestaña Script</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; was not opened: its pipeline script was not trusted</source>
+        <translation>&apos;%1&apos; no se abrió: no se confió en su script de pipeline</translation>
+    </message>
+    <message>
+        <source>Script</source>
+        <translation>Script</translation>
+    </message>
+    <message>
+        <source>PickingDK Monitor - pipeline script of %1</source>
+        <translation>PickingDK Monitor - script de pipeline de %1</translation>
+    </message>
+    <message>
+        <source>Running the pipeline script of &apos;%1&apos; (its own process; the 3D view does not follow it)</source>
+        <translation>Ejecutando el script de pipeline de &apos;%1&apos; (en su propio proceso; la vista 3D no lo sigue)</translation>
+    </message>
 </context>
 <context>
     <name>pdk::monitor::ParamsEditor</name>
@@ -703,6 +766,36 @@
     </message>
 </context>
 <context>
+    <name>pdk::monitor::ScriptProcess</name>
+    <message>
+        <source>a pipeline script is running already</source>
+        <translation>ya se está ejecutando un script de pipeline</translation>
+    </message>
+    <message>
+        <source>cannot start &apos;%1&apos; for the pipeline script: %2</source>
+        <translation>no se puede iniciar &apos;%1&apos; para el script de pipeline: %2</translation>
+    </message>
+</context>
+<context>
+    <name>pdk::monitor::ScriptTrustDialog</name>
+    <message>
+        <source>Run the archive&apos;s pipeline script?</source>
+        <translation>¿Ejecutar el script de pipeline del archivo?</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; holds a pipeline script, &lt;tt&gt;pipeline.py&lt;/tt&gt;. It runs with your rights, like any program: trust it only when you have read it and know where the archive comes from. A changed script has another SHA-256 and is asked about again.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; contiene un script de pipeline, &lt;tt&gt;pipeline.py&lt;/tt&gt;. Se ejecuta con sus permisos, como cualquier programa: confíe en él solo si lo ha leído y sabe de dónde viene el archivo. Un script modificado tiene otro SHA-256 y se vuelve a preguntar.</translation>
+    </message>
+    <message>
+        <source>SHA-256 of pipeline.py:</source>
+        <translation>SHA-256 de pipeline.py:</translation>
+    </message>
+    <message>
+        <source>Trust and run</source>
+        <translation>Confiar y ejecutar</translation>
+    </message>
+</context>
+<context>
     <name>pdk::monitor::StatisticsPanel</name>
     <message>
         <source>Cycle</source>
@@ -751,6 +844,25 @@
     <message>
         <source> | compute %1 s</source>
         <translation> | cálculo %1 s</translation>
+    </message>
+</context>
+<context>
+    <name>pdk::wizard::DeviceTestPanel</name>
+    <message>
+        <source>Test connection</source>
+        <translation>Probar conexión</translation>
+    </message>
+    <message>
+        <source>Connects to the device with the parameters above, reads its state and disconnects again.</source>
+        <translation>Se conecta al dispositivo con los parámetros de arriba, lee su estado y se desconecta de nuevo.</translation>
+    </message>
+    <message>
+        <source>Not connected: the device did not answer within %1 s. Check that it is on and wired and its address above, then test again.</source>
+        <translation>No conectado: el dispositivo no respondió en %1 s. Compruebe que está encendido y cableado y su dirección arriba, y pruebe de nuevo.</translation>
+    </message>
+    <message>
+        <source>Connecting to %1 at %2 ...</source>
+        <translation>Conectando con %1 en %2 …</translation>
     </message>
 </context>
 <context>
