@@ -32,10 +32,17 @@ endfunction()
 pdk_wizard_test(test_wizard_document document_test.cpp)
 pdk_wizard_test(test_wizard_e2e wizard_e2e_test.cpp)
 pdk_wizard_test(test_wizard_features wizard_features_test.cpp)
-# "Test connection" against `pdk robot-sim` (tests/devices/robot_sim_process.hpp) on loopback.
+# "Test connection" against `pdk robot-sim` and the PLC emulator (tests/devices/) on loopback.
 pdk_wizard_test(test_wizard_device_test device_test_test.cpp)
-target_compile_definitions(test_wizard_device_test PRIVATE PDK_BUILD_PLUGIN_DIR="${PDK_BUILD_PLUGIN_DIR}")
+target_compile_definitions(test_wizard_device_test PRIVATE PDK_BUILD_PLUGIN_DIR="${PDK_BUILD_PLUGIN_DIR}"
+  PDK_PLC_EMULATOR="${PROJECT_SOURCE_DIR}/tests/devices/plc_emulator.py" PDK_PYTHON3="/usr/bin/python3")
 target_include_directories(test_wizard_device_test PRIVATE ${PROJECT_SOURCE_DIR})
-if(TARGET pdk_robot_socket)
-  add_dependencies(test_wizard_device_test pdk_robot_socket)
+if(TARGET pdk_modbus_common)  # the PLC emulator's fixture writes its test bench registers
+  target_link_libraries(test_wizard_device_test PRIVATE pdk_modbus_common)
+  target_compile_definitions(test_wizard_device_test PRIVATE PDK_HAVE_MODBUS)
 endif()
+foreach(plugin pdk_robot_socket pdk_robot_plc pdk_gripper_modbus)
+  if(TARGET ${plugin})
+    add_dependencies(test_wizard_device_test ${plugin})
+  endif()
+endforeach()

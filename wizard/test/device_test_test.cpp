@@ -1,6 +1,7 @@
-// The services page's "Test connection" for device plugins, against `pdk robot-sim` on loopback:
-// a robot that answers is reported connected with its joints, a closed port is reported not
-// connected naming the address and what to check, and virtual plugins get no button.
+// The services page's "Test connection" for device plugins, against `pdk robot-sim` and the PLC
+// emulator on loopback: a robot or gripper that answers is reported connected with what it
+// reports, a closed port is reported not connected naming the address and what to check, and
+// virtual plugins get no button.
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -18,6 +19,9 @@
 #include "app/widgets/schema_form.hpp"
 #include "engine/archive/archive.hpp"
 #include "engine/plugin/registry.hpp"
+#ifdef PDK_HAVE_MODBUS
+#include "tests/devices/plc_emulator_process.hpp"
+#endif
 #include "tests/devices/robot_sim_process.hpp"
 #include "wizard/pages/device_test_panel.hpp"
 #include "wizard/pages/services_page.hpp"
@@ -80,7 +84,7 @@ class DeviceTestTest : public QObject {
     wizard::WizardWindow w(registry_);
     auto* page = openServices(w);
     QVERIFY(page);
-    auto* test = choosePort(page, sim->port());
+    auto* test = choosePort(page, ServiceType::RobotControl, "SocketRobotControl", sim->port());
     QVERIFY(test);
     QTest::mouseClick(test->button(), Qt::LeftButton);
     QVERIFY(!test->button()->isEnabled());  // the GUI runs on while the test connects
@@ -93,7 +97,37 @@ class DeviceTestTest : public QObject {
     QTest::mouseClick(test->button(), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(!test->running() && test->button()->isEnabled(), 20000);
     QVERIFY2(test->resultLabel()->text().startsWith("Connected to " + where), qPrintable(text));
-    screenshot(w, page, "device_test_connected.png");
+    screenshot(w, page, ServiceType::RobotControl, "device_test_connected.png");
+  }
+
+  void thePlcAnswersForTheRobotAndTheGripper() {
+#ifndef PDK_HAVE_MODBUS
+    QSKIP("built without libmodbus: no PlcRobotControl, ModbusGripper or PLC emulator");
+#else
+    std::string problem;
+    test_devices::PlcEmulator::Options options;
+    options.home = {0, -0.5288, 0.3996, 0, 1.7, 0};
+    auto plc = test_devices::PlcEmulator::start(options, problem);
+    QVERIFY2(plc, problem.c_str());
+    wizard::WizardWindow w(registry_);
+    auto* page = openServices(w);
+    QVERIFY(page);
+    const QString where = QString("at 127.0.0.1:%1").arg(plc->port());
+    auto* robot = choosePort(page, ServiceType::RobotControl, "PlcRobotControl", plc->port());
+    QVERIFY(robot);
+    QTest::mouseClick(robot->button(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!robot->running() && robot->button()->isEnabled(), 20000);
+    QVERIFY2(robot->resultLabel()->text().startsWith("Connected to PlcRobotControl " + where +
+                                                     " (6 joints at [0.0, -30.3, 22.9, 0.0, 97.4, 0.0] deg)"),
+             qPrintable(robot->resultLabel()->text()));
+    auto* gripper = choosePort(page, ServiceType::GripperControl, "ModbusGripper", plc->port());
+    QVERIFY(gripper);
+    QTest::mouseClick(gripper->button(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!gripper->running() && gripper->button()->isEnabled(), 20000);
+    QCOMPARE(gripper->resultLabel()->text(),
+             "Connected to ModbusGripper " + where + " (it holds no part).");
+    screenshot(w, page, ServiceType::GripperControl, "device_test_gripper.png");
+#endif
   }
 
   void aClosedPortSaysWhereAndWhatToCheck() {
@@ -101,7 +135,7 @@ class DeviceTestTest : public QObject {
     auto* page = openServices(w);
     QVERIFY(page);
     const int port = closedPort();
-    auto* test = choosePort(page, port);
+    auto* test = choosePort(page, ServiceType::RobotControl, "SocketRobotControl", port);
     QVERIFY(test);
     QSignalSpy finished(test, &wizard::DeviceTestPanel::finished);
     QTest::mouseClick(test->button(), Qt::LeftButton);
@@ -113,7 +147,7 @@ class DeviceTestTest : public QObject {
              qPrintable(text));
     QVERIFY2(text.contains("check that the robot controller is on") && text.contains("test again"),
              qPrintable(text));
-    screenshot(w, page, "device_test_failed.png");
+    screenshot(w, page, ServiceType::RobotControl, "device_test_failed.png");
   }
 
  private:
@@ -128,24 +162,26 @@ class DeviceTestTest : public QObject {
     return nullptr;
   }
 
-  /// SocketRobotControl as the robot, its form set to 127.0.0.1:port; its test panel.
-  wizard::DeviceTestPanel* choosePort(wizard::ServicesPage* page, int port) {
-    if (!page->choose(ServiceType::RobotControl, "SocketRobotControl")) return nullptr;
-    auto* form = page->form(ServiceType::RobotControl);
+  /// `plugin` for `service`, its form set to 127.0.0.1:port; its test panel.
+  wizard::DeviceTestPanel* choosePort(wizard::ServicesPage* page, ServiceType service,
+                                      const QString& plugin, int port) {
+    if (!page->choose(service, plugin)) return nullptr;
+    auto* form = page->form(service);
     auto values = form->values();
     values["host"] = "127.0.0.1";
     values["port"] = port;
     form->setValues(values);
     if (form->values().value("port", 0) != port) return nullptr;
-    auto* test = page->deviceTest(ServiceType::RobotControl);
+    auto* test = page->deviceTest(service);
     return test && test->isVisible() ? test : nullptr;
   }
 
   /// PDK_TEST_SCREENSHOTS=DIR keeps a picture of the robot's form and the result, for the docs.
-  void screenshot(wizard::WizardWindow& w, wizard::ServicesPage* page, const QString& name) {
+  void screenshot(wizard::WizardWindow& w, wizard::ServicesPage* page, ServiceType service,
+                  const QString& name) {
     const QString shots = qEnvironmentVariable("PDK_TEST_SCREENSHOTS");
     if (shots.isEmpty()) return;
-    auto* test = page->deviceTest(ServiceType::RobotControl);
+    auto* test = page->deviceTest(service);
     if (auto* scroll = page->findChild<QScrollArea*>()) scroll->ensureWidgetVisible(test, 50, 200);
     QTest::qWait(100);
     QVERIFY(w.grab().save(shots + "/" + name));
