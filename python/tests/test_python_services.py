@@ -84,6 +84,23 @@ def test_the_runner_runs_a_pipeline_with_the_python_localizer(ground_truth_archi
     assert report["picks"] == 1, report
 
 
+def test_a_python_localizer_clears_the_demo_bin(ground_truth_archive):
+    # The whole demo pile, run until the bin is empty with the Python localizer in the loop.
+    archive = pickingdk.open_archive(ground_truth_archive)
+    pipeline = archive.pipeline
+    pipeline["services"]["localization"] = {"plugin": "PyTruthLocalizer", "params": {}}
+    archive.pipeline = pipeline
+    localized = []
+    report = pickingdk.Runner(archive).run(
+        cycles=0,
+        on_event=lambda e: localized.append(len(e["poses"])) if e["type"] == "poses_found" else None)
+    assert report["bin_empty"], report
+    assert report["parts_left"] == 0, report
+    assert report["picks"] == 13, report
+    assert report["wrong_picks"] == 0, report
+    assert localized[0] == 13 and localized[-1] == 0, localized
+
+
 def _rpy(roll, pitch, yaw):
     """Rotation of fixed-axis roll, pitch, yaw (as cell.json writes them)."""
     cr, sr, cp, sp, cy, sy = (np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch),
