@@ -6,18 +6,22 @@
 #include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include "engine/params/schema.hpp"
 #include "engine/plugin/device_info.hpp"
 
 namespace pdk::wizard {
 namespace {
 
-/// The longest a test may take: the device's connect time-out (ms, or the camera's) plus the
-/// time to read its state, never less than 5 s.
-int limitMs(const nlohmann::json& params) {
-  double connectMs = 5000;
-  if (auto it = params.find("connect_timeout"); it != params.end() && it->is_number())
-    connectMs = it->get<double>();
-  return static_cast<int>(std::max(5000.0, connectMs + 5000.0));
+/// The longest a test may take: the device's connect time-out (in its schema's unit, ms or s)
+/// plus 5 s to open the link and read the state; 5 s without one.
+int limitMs(const plugin::Implementation* impl, const nlohmann::json& params) {
+  double connectMs = 0;
+  const auto it = params.find("connect_timeout");
+  if (impl && it != params.end() && it->is_number()) {
+    for (const auto& d : impl->schema)
+      if (d.key == "connect_timeout") connectMs = it->get<double>() * (d.unit == "s" ? 1000.0 : 1.0);
+  }
+  return static_cast<int>(connectMs + 5000.0);
 }
 
 }  // namespace
@@ -80,7 +84,8 @@ void DeviceTestPanel::start() {
     return checkDeviceConnection(*registry, request->service, request->plugin, request->params,
                                  request->cell, request->dataDir, stop->get_token());
   }));
-  limit_->start(limitMs(request->params));
+  limit_->start(limitMs(impl, params::withDefaults(impl ? impl->schema : params::Schema{},
+                                                    request->params)));
 }
 
 void DeviceTestPanel::show(bool connected, const QString& text) {

@@ -76,6 +76,23 @@ class DeviceTestTest : public QObject {
     QVERIFY(page->deviceTest(ServiceType::RobotControl)->isVisible());
   }
 
+  // A camera is a device too: its form (generated from GenICamCapture's schema) names how it is
+  // found, and its test button is there.
+  void theCameraFormHasItsTestButton() {
+    if (!registry_.find(ServiceType::Capture3D, "GenICamCapture"))
+      QSKIP("built without Aravis: no GenICamCapture");
+    wizard::WizardWindow w(registry_);
+    auto* page = openServices(w);
+    QVERIFY(page);
+    QVERIFY(page->choose(ServiceType::Capture3D, "GenICamCapture"));
+    auto* test = page->deviceTest(ServiceType::Capture3D);
+    QVERIFY(test && test->isVisible() && test->button()->isEnabled());
+    QVERIFY(test->resultLabel()->text().isEmpty());
+    const auto values = page->form(ServiceType::Capture3D)->values();
+    QVERIFY(values.contains("serial") && values.contains("address"));
+    screenshot(w, page, ServiceType::Capture3D, "device_form_camera.png", true);
+  }
+
   void aRobotThatAnswersIsConnected() {
     std::string problem;
     auto sim = test_devices::RobotSim::start(
@@ -177,12 +194,18 @@ class DeviceTestTest : public QObject {
   }
 
   /// PDK_TEST_SCREENSHOTS=DIR keeps a picture of the robot's form and the result, for the docs.
+  /// `fromTop`: the service's box from its top (a long form), else its test button in view.
   void screenshot(wizard::WizardWindow& w, wizard::ServicesPage* page, ServiceType service,
-                  const QString& name) {
+                  const QString& name, bool fromTop = false) {
     const QString shots = qEnvironmentVariable("PDK_TEST_SCREENSHOTS");
     if (shots.isEmpty()) return;
-    auto* test = page->deviceTest(service);
-    if (auto* scroll = page->findChild<QScrollArea*>()) scroll->ensureWidgetVisible(test, 50, 200);
+    QTest::qWait(50);  // the chosen plugin's form is laid out
+    if (auto* scroll = page->findChild<QScrollArea*>()) {
+      if (fromTop)
+        scroll->verticalScrollBar()->setValue(page->implementationBox(service)->parentWidget()->y() - 10);
+      else
+        scroll->ensureWidgetVisible(page->deviceTest(service), 50, 200);
+    }
     QTest::qWait(100);
     QVERIFY(w.grab().save(shots + "/" + name));
   }
