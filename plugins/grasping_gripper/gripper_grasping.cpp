@@ -273,8 +273,12 @@ void GripperGrasping::graspsFor(const ObjectPose& object, const PointCloud* worl
                                 std::vector<grasping::PickCandidate>& out,
                                 const std::vector<double>& seed, std::stop_token stop) {
   if (world_ && worldCloud) {
-    const double radius = partBoxSize_.norm() / 2 + octreeResolution_;
-    world_->setSceneCloud(worldCloud, object.pose * partBoxCentre_, radius);
+    // The part's own voxels are those in its box grown by a voxel's diagonal, as in
+    // checkCandidate's sweep and in the planner: a neighbour just outside it is an obstacle.
+    Pose box = object.pose;
+    box.translation() = object.pose * partBoxCentre_;
+    const Eigen::Vector3d grown = Eigen::Vector3d::Constant(2 * std::sqrt(3.0) * octreeResolution_);
+    world_->setSceneCloud(worldCloud, box, partBoxSize_ + grown);
   }
   const double partTop = partBoxCentre_.z() + partBoxSize_.z() / 2;
   const double occlusion = grasping::occlusionOf(object, worldCloud, cell_.bin,

@@ -393,6 +393,37 @@ TEST(PassiveGripper, GraspThatWouldHitANeighbouringPartIsRejected) {
   EXPECT_FALSE(grasps->empty()) << joined(g.rejections());
 }
 
+TEST(PassiveGripper, TheRobotCheckTakesANeighbourJustAboveThePartAsAnObstacle) {
+  // A 60 x 60 x 40 mm part with a neighbour's face lying 20 mm above its top, across the tool's
+  // way: outside the part's box (grown by a voxel's diagonal) though inside its circumsphere.
+  // The tool's sweep is let through (max_scene_contacts), so the robot check alone decides.
+  const Eigen::Vector3d size(0.06, 0.06, 0.04);
+  const auto c = demoCell(size, kPi, 0.0);
+  const auto robot = demoRobot(c);
+  PassiveGripperGrasping g;
+  ASSERT_TRUE(configure(g, c, {{"max_scene_contacts", 100000}}, robot));
+  const auto part = partAt(1, c, {0, 0, 0});
+  const ObjectPose above = partAt(2, c, {0, 0, 0.02});
+  const Frame frame = topFaces(c, {{part, size}, {above, size}});
+  GraspRequest request;
+  request.frame = &frame;
+  request.objects = {part};
+  request.robotState.positions = c.homeJoints;
+  auto grasps = g.computeGrasps(request, {});
+  ASSERT_TRUE(grasps);
+  EXPECT_TRUE(grasps->empty());
+  ASSERT_FALSE(g.rejections().empty());
+  EXPECT_NE(g.rejections()[0].find("at pick the robot collides: tool with scene cloud"),
+            std::string::npos)
+      << g.rejections()[0];
+  // The part's own top face alone is no obstacle to the robot either.
+  const Frame alone = topFaces(c, {{part, size}});
+  request.frame = &alone;
+  grasps = g.computeGrasps(request, {});
+  ASSERT_TRUE(grasps);
+  EXPECT_FALSE(grasps->empty()) << joined(g.rejections());
+}
+
 TEST(PassiveGripper, UnreachableGraspIsRejected) {
   auto c = demoCell({0.06, 0.06, 0.04});
   c.bin.pose = poseFromXyzRpy({3.5, 0, 0.4}, {0, 0, 0});  // beyond the KR20's 1.8 m reach
