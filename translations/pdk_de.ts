@@ -321,6 +321,10 @@
         <translation>durch Kommas getrennte Werte</translation>
     </message>
     <message>
+        <source>not set</source>
+        <translation>nicht gesetzt</translation>
+    </message>
+    <message>
         <source>JSON list</source>
         <translation>JSON-Liste</translation>
     </message>

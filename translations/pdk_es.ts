@@ -321,6 +321,10 @@
         <translation>valores separados por comas</translation>
     </message>
     <message>
+        <source>not set</source>
+        <translation>sin fijar</translation>
+    </message>
+    <message>
         <source>JSON list</source>
         <translation>lista JSON</translation>
     </message>

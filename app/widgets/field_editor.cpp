@@ -136,6 +136,8 @@ void FieldEditor::build() {
   const QString unit = qs(d.unit);
   const QString tip = qs(d.doc);
   auto edited = [this] { markEdited(); };
+  unsetAllowed_ = (d.type == Type::Int || d.type == Type::Double) && d.defaultValue.is_null() &&
+                  !d.required;
   switch (d.type) {
     case Type::Bool: {
       auto* box = new QCheckBox;
@@ -152,6 +154,13 @@ void FieldEditor::build() {
                      static_cast<int>(std::min<double>(hi, std::numeric_limits<int>::max())));
       if (d.step) spin->setSingleStep(std::max(1, static_cast<int>(*d.step)));
       if (!unit.isEmpty()) spin->setSuffix(" " + unit);
+      if (unsetAllowed_ && spin->minimum() > std::numeric_limits<int>::min()) {
+        spin->setMinimum(spin->minimum() - 1);
+        spin->setSpecialValueText(tr("not set"));
+        spin->setValue(spin->minimum());
+      } else {
+        unsetAllowed_ = false;
+      }
       spin->setKeyboardTracking(false);
       connect(spin, &QSpinBox::valueChanged, this, edited);
       editor_ = spin;
@@ -160,6 +169,11 @@ void FieldEditor::build() {
     }
     case Type::Double: {
       auto* spin = makeDoubleSpin(d, unit);
+      if (unsetAllowed_) {
+        spin->setMinimum(spin->minimum() - spin->singleStep());
+        spin->setSpecialValueText(tr("not set"));
+        spin->setValue(spin->minimum());
+      }
       connect(spin, &QDoubleSpinBox::valueChanged, this, edited);
       editor_ = spin;
       parts_ = {spin};
@@ -288,15 +302,24 @@ void FieldEditor::setValue(const Json& given) {
       break;
     case Type::Int: {
       auto* spin = static_cast<QSpinBox*>(parts_[0]);
+      if (unsetAllowed_ && !v.is_number()) {
+        spin->setValue(spin->minimum());
+        break;
+      }
       const int n = v.is_number() ? static_cast<int>(v.get<double>()) : 0;
       if (n < spin->minimum()) spin->setMinimum(n);
       if (n > spin->maximum()) spin->setMaximum(n);
       spin->setValue(n);
       break;
     }
-    case Type::Double:
-      setSpin(static_cast<QDoubleSpinBox*>(parts_[0]), v.is_number() ? v.get<double>() : 0.0);
+    case Type::Double: {
+      auto* spin = static_cast<QDoubleSpinBox*>(parts_[0]);
+      if (unsetAllowed_ && !v.is_number())
+        spin->setValue(spin->minimum());
+      else
+        setSpin(spin, v.is_number() ? v.get<double>() : 0.0);
       break;
+    }
     case Type::String:
     case Type::Path:
       static_cast<QLineEdit*>(parts_[0])->setText(v.is_string() ? qs(v.get<std::string>()) : "");
@@ -350,12 +373,24 @@ std::optional<Json> FieldEditor::value() const {
     case Type::Bool:
       if (!present) return std::nullopt;
       return static_cast<QCheckBox*>(parts_[0])->isChecked();
-    case Type::Int:
+    case Type::Int: {
+      const auto* spin = static_cast<QSpinBox*>(parts_[0]);
+      if (unsetAllowed_) {
+        if (spin->value() == spin->minimum()) return std::nullopt;
+        return spin->value();
+      }
       if (!present) return std::nullopt;
-      return static_cast<QSpinBox*>(parts_[0])->value();
-    case Type::Double:
+      return spin->value();
+    }
+    case Type::Double: {
+      const auto* spin = static_cast<QDoubleSpinBox*>(parts_[0]);
+      if (unsetAllowed_) {
+        if (spin->value() == spin->minimum()) return std::nullopt;
+        return spin->value();
+      }
       if (!present) return std::nullopt;
-      return static_cast<QDoubleSpinBox*>(parts_[0])->value();
+      return spin->value();
+    }
     case Type::String:
     case Type::Path: {
       const QString s = static_cast<QLineEdit*>(parts_[0])->text();

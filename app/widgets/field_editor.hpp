@@ -55,6 +55,9 @@ class FieldEditor : public QObject {
   std::string path_;
   std::function<void()> edited_;
   bool explicit_ = false;  ///< given in setValue or edited: always part of value()
+  /// A number without a default that may stay unset: its spin box's lowest step reads "not
+  /// set" and leaves it out of value() (the device or plugin keeps its own).
+  bool unsetAllowed_ = false;
   bool loading_ = false;
   QWidget* editor_ = nullptr;
   QWidget* container_ = nullptr;

@@ -126,6 +126,35 @@ class SchemaFormTest : public QObject {
              out.dump().c_str());
   }
 
+  void aNumberWithoutDefaultReadsNotSetUntilGiven() {
+    // A camera's exposure left to the camera: the form must not show it as 0 us, nor send it.
+    const params::Schema schema{params::real("exposure_us").withUnit("us").range(1, 1e6),
+                                params::integer("width").withUnit("px").range(16, 8192)};
+    gui::SchemaForm form;
+    form.setSchema(schema);
+    auto* exposure = qobject_cast<QDoubleSpinBox*>(form.editorWidget("exposure_us"));
+    auto* width = qobject_cast<QSpinBox*>(form.editorWidget("width"));
+    QVERIFY(exposure && width);
+    QCOMPARE(exposure->text(), QString("not set"));
+    QCOMPARE(width->text(), QString("not set"));
+    QVERIFY2(form.values().empty(), form.values().dump().c_str());
+    QVERIFY(form.isValid());
+    // Given, it is sent; stepped back down below the range's minimum, it is unset again.
+    exposure->setValue(5000);
+    width->setValue(640);
+    QCOMPARE(form.values()["exposure_us"].get<double>(), 5000.0);
+    QCOMPARE(form.values()["width"].get<int>(), 640);
+    width->setValue(16);  // the range's minimum is a value, not "not set"
+    QCOMPARE(form.values()["width"].get<int>(), 16);
+    width->stepDown();
+    QVERIFY(!form.values().contains("width"));
+    // Loaded values show as they are; a loaded archive without them shows them unset.
+    form.setValues(json{{"exposure_us", 1.0}});
+    QCOMPARE(form.values()["exposure_us"].get<double>(), 1.0);
+    form.setValues(json::object());
+    QVERIFY(form.values().empty());
+  }
+
   void invalidValueShowsTheEnginesMessage() {
     gui::SchemaForm form;
     QSignalSpy validity(&form, &gui::SchemaForm::validityChanged);
