@@ -2,12 +2,7 @@
 // Test fixture: starts tests/devices/plc_emulator.py on 127.0.0.1 with a free port, waits until it
 // listens, gives the tests its test-bench registers, and kills it at the end.
 
-#include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
-#include <spawn.h>
 #include <sys/socket.h>
-#include <sys/wait.h>
 #include <netinet/in.h>
 #include <unistd.h>
 
@@ -19,8 +14,7 @@
 #include <vector>
 
 #include "plugins/modbus_common/modbus_link.hpp"
-
-extern char** environ;
+#include "tests/devices/child_process.hpp"
 
 namespace pdk::test_devices {
 
@@ -59,59 +53,23 @@ class PlcEmulator {
       for (const double q : options.home) home += (home.empty() ? "" : ",") + std::to_string(q);
       args.insert(args.end(), {"--joints", std::to_string(options.home.size()), "--home", home});
     }
-    int out[2];
-    if (::pipe(out) != 0) {
-      problem = "pipe failed";
-      return nullptr;
-    }
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
-    posix_spawn_file_actions_addclose(&actions, out[0]);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = -1;
-    const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    ::close(out[1]);
-    if (spawned != 0) {
-      ::close(out[0]);
-      problem = std::string("cannot start ") + PDK_PYTHON3;
-      return nullptr;
-    }
-    auto emulator = std::unique_ptr<PlcEmulator>(new PlcEmulator(pid));
+    auto emulator = std::unique_ptr<PlcEmulator>(new PlcEmulator);
     // "PLC emulator listening on 127.0.0.1:PORT", within 20 s (Python and pymodbus load).
     std::string line;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (line.find('\n') == std::string::npos && std::chrono::steady_clock::now() < deadline) {
-      pollfd p{out[0], POLLIN, 0};
-      if (::poll(&p, 1, 200) <= 0) continue;
-      char buffer[256];
-      const auto n = ::read(out[0], buffer, sizeof buffer);
-      if (n <= 0) break;
-      line.append(buffer, static_cast<std::size_t>(n));
-    }
-    ::close(out[0]);
-    const auto colon = line.rfind(':');
-    if (line.find("listening on") == std::string::npos || colon == std::string::npos) {
+    if (!emulator->process_.start(std::move(args), std::chrono::seconds(20), line, problem))
+      return nullptr;
+    emulator->port_ = ChildProcess::portOf(line);
+    if (line.find("listening on") == std::string::npos || emulator->port_ == 0) {
       problem = "the PLC emulator did not start (its output: '" + line +
                 "'); is python3-pymodbus installed?";
       return nullptr;
     }
-    emulator->port_ = std::stoi(line.substr(colon + 1));
     return emulator;
   }
 
   ~PlcEmulator() {
     bench_.reset();
-    ::kill(pid_, SIGTERM);
-    for (int i = 0; i < 40; ++i) {
-      if (::waitpid(pid_, nullptr, WNOHANG) == pid_) return;
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    ::kill(pid_, SIGKILL);
-    ::waitpid(pid_, nullptr, 0);
+    process_.stop(std::chrono::milliseconds(2000));
   }
 
   int port() const { return port_; }
@@ -175,8 +133,8 @@ class PlcEmulator {
   }
 
  private:
-  explicit PlcEmulator(pid_t pid) : pid_(pid) {}
-  pid_t pid_;
+  PlcEmulator() = default;
+  ChildProcess process_;
   int port_ = 0;
   std::unique_ptr<plugins::modbus::ModbusLink> bench_;
 };
