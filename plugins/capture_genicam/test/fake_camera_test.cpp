@@ -110,7 +110,8 @@ class FakeGigECamera : public ::testing::Test {
 };
 using FakeGigECameraFaults = FakeGigECamera;
 
-/// Captures until a frame comes, at most `attempts` times; the last result.
+/// Captures until a frame comes, at most `attempts` times; the last result. Where a test is not
+/// about packet loss, a frame spoiled on a loaded machine (UDP on loopback) is tried again.
 Result<Frame> captureUntilAFrameComes(GenICamCapture& camera, int attempts) {
   Result<Frame> frame = fail(ErrorCode::Internal, "no attempt");
   for (int i = 0; i < attempts; ++i) {
@@ -143,7 +144,7 @@ TEST_F(FakeGigECamera, OpensTheCameraBySerialAddressOrName) {
     ASSERT_TRUE(status) << selector.dump() << ": " << status.error().describe();
     EXPECT_TRUE(contains(camera->deviceLabel(), std::string("serial ") + kSerial))
         << camera->deviceLabel();
-    auto frame = camera->capture2D({});
+    auto frame = captureUntilAFrameComes(*camera, 3);
     EXPECT_TRUE(frame) << selector.dump() << ": " << frame.error().describe();
     camera->disconnect();
   }
@@ -166,7 +167,7 @@ TEST_F(FakeGigECamera, FeaturesSetFromTheSchemaReachTheCamera) {
     ASSERT_TRUE(read) << read.error().describe();
     EXPECT_EQ(*read, value) << feature;
   }
-  ASSERT_TRUE(camera->capture2D({})) << "streams with the packet size asked for";
+  ASSERT_TRUE(captureUntilAFrameComes(*camera, 3)) << "streams with the packet size asked for";
   camera->disconnect();
 
   Camera freeRun(bySerial({{"trigger", "free_run"}}));
@@ -186,7 +187,7 @@ TEST_F(FakeGigECamera, FramesHaveTheRegionsSizeAndFollowEachOther) {
       ASSERT_TRUE(camera->connect({}));
       std::uint64_t sequence = 0;
       for (int i = 0; i < 3; ++i) {
-        auto frame = camera->capture2D({});
+        auto frame = captureUntilAFrameComes(*camera, 3);
         ASSERT_TRUE(frame) << format << " " << trigger << ": " << frame.error().describe();
         EXPECT_EQ(frame->gray.width, 320u);
         EXPECT_EQ(frame->gray.height, 240u);
@@ -242,7 +243,7 @@ TEST_F(FakeGigECamera, PacketLossThatSpoilsEveryFrameIsATimeoutNamingTheLoss) {
 TEST_F(FakeGigECamera, FrozenCameraTimesOutWithinTheFrameTimeoutAndRecovers) {
   Camera camera(bySerial({{"frame_timeout", 0.5}}));
   ASSERT_TRUE(camera->connect({}));
-  ASSERT_TRUE(camera->capture2D({}));
+  ASSERT_TRUE(captureUntilAFrameComes(*camera, 3));
   fake().pause();
   const auto started = Clock::now();
   auto frame = camera->capture2D({});
@@ -282,7 +283,7 @@ TEST_F(FakeGigECamera, StopRequestedWhileWaitingIsAborted) {
 TEST_F(FakeGigECamera, ReconnectsAfterTheCameraIsKilledAndRestarted) {
   Camera camera(bySerial({{"frame_timeout", 1.0}}));
   ASSERT_TRUE(camera->connect({}));
-  ASSERT_TRUE(camera->capture2D({}));
+  ASSERT_TRUE(captureUntilAFrameComes(*camera, 3));
   fake().kill();
   auto lost = camera->capture2D({});
   ASSERT_FALSE(lost) << "no frame from a camera that is gone";
@@ -300,7 +301,7 @@ TEST_F(FakeGigECamera, ReconnectsAfterTheCameraIsKilledAndRestarted) {
 TEST_F(FakeGigECamera, CameraThatStaysAwayIsNotConnectedNamingItAndWhatToDo) {
   Camera camera(bySerial({{"frame_timeout", 3.0}}));
   ASSERT_TRUE(camera->connect({}));
-  ASSERT_TRUE(camera->capture2D({}));
+  ASSERT_TRUE(captureUntilAFrameComes(*camera, 3));
   fake().kill();
   (void)camera->capture2D({});  // notices the loss
   auto frame = camera->capture2D({});
