@@ -2,10 +2,6 @@
 // Test fixture: starts tests/devices/plc_emulator.py on 127.0.0.1 with a free port, waits until it
 // listens, gives the tests its test-bench registers, and kills it at the end.
 
-#include <sys/socket.h>
-#include <netinet/in.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -117,19 +113,6 @@ class PlcEmulator {
   }
   bool writeCoil(int address, bool on) {
     return retry([&](auto& link) { return link.writeCoil(address, on, "test bench"); }).has_value();
-  }
-
-  /// A TCP port on 127.0.0.1 where nothing listens (bound, then closed again).
-  static int unusedPort() {
-    const int s = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    socklen_t n = sizeof a;
-    ::bind(s, reinterpret_cast<sockaddr*>(&a), n);
-    ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &n);
-    ::close(s);
-    return ntohs(a.sin_port);
   }
 
  private:

@@ -3,10 +3,6 @@
 // reports, a closed port is reported not connected naming the address and what to check, and
 // virtual plugins get no button.
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-
 #include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
@@ -22,6 +18,7 @@
 #ifdef PDK_HAVE_MODBUS
 #include "tests/devices/plc_emulator_process.hpp"
 #endif
+#include "tests/devices/loopback_port.hpp"
 #include "tests/devices/robot_sim_process.hpp"
 #include "wizard/pages/device_test_panel.hpp"
 #include "wizard/pages/services_page.hpp"
@@ -29,25 +26,6 @@
 
 using namespace pdk;
 namespace fs = std::filesystem;
-
-namespace {
-
-/// A port on 127.0.0.1 where nothing listens (taken from the system, then closed again).
-int closedPort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t length = sizeof address;
-  int port = 1;
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0 &&
-      ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length) == 0)
-    port = ntohs(address.sin_port);
-  ::close(fd);
-  return port;
-}
-
-}  // namespace
 
 class DeviceTestTest : public QObject {
   Q_OBJECT
@@ -151,7 +129,7 @@ class DeviceTestTest : public QObject {
     wizard::WizardWindow w(registry_);
     auto* page = openServices(w);
     QVERIFY(page);
-    const int port = closedPort();
+    const int port = test_devices::unusedLoopbackPort();
     auto* test = choosePort(page, ServiceType::RobotControl, "SocketRobotControl", port);
     QVERIFY(test);
     QSignalSpy finished(test, &wizard::DeviceTestPanel::finished);

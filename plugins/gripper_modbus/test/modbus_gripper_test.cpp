@@ -12,6 +12,7 @@
 
 #include "engine/test_suite/gripper_control_suite.hpp"
 #include "plugins/gripper_modbus/modbus_gripper.hpp"
+#include "tests/devices/loopback_port.hpp"
 #include "tests/devices/plc_emulator_process.hpp"
 
 using namespace pdk;
@@ -85,7 +86,7 @@ TEST(ModbusGripperLink, NoCouplerAtTheAddressIsNotFoundNamingIt) {
   cell::Cell cell;
   ServiceContext context{&cell};
   plugins::ModbusGripper gripper;
-  const int port = PlcEmulator::unusedPort();
+  const int port = test_devices::unusedLoopbackPort();
   ASSERT_TRUE(gripper.configure(
       params::withDefaults(plugins::ModbusGripper::schema(), {{"port", port}}), context));
   auto connected = gripper.connect({});

@@ -8,6 +8,7 @@
 
 #include "plugins/modbus_common/fixed_point.hpp"
 #include "plugins/modbus_common/modbus_link.hpp"
+#include "tests/devices/loopback_port.hpp"
 #include "tests/devices/plc_emulator_process.hpp"
 
 using namespace pdk;
@@ -45,7 +46,7 @@ TEST(FixedPoint, RoundTripsInBothWordOrdersWithinHalfACount) {
 }
 
 TEST(ModbusLink, NoDeviceIsNotFoundNamingTheAddress) {
-  ModbusLink link(at(PlcEmulator::unusedPort()));
+  ModbusLink link(at(test_devices::unusedLoopbackPort()));
   auto opened = link.open();
   ASSERT_FALSE(opened);
   EXPECT_EQ(opened.error().code, ErrorCode::NotFound) << opened.error().describe();

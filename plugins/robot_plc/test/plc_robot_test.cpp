@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "engine/test_suite/robot_control_suite.hpp"
+#include "tests/devices/loopback_port.hpp"
 #include "tests/devices/plc_emulator_process.hpp"
 
 using namespace pdk;
@@ -98,7 +99,7 @@ class PlcRobot : public ::testing::Test {
 TEST(PlcRobotLink, NoPlcAtTheAddressIsNotFoundNamingIt) {
   test_suite::Harness harness(demoCell());
   ASSERT_TRUE(harness.ok()) << harness.problem();
-  const int port = PlcEmulator::unusedPort();
+  const int port = test_devices::unusedLoopbackPort();
   auto robot = harness.create<RobotControl>("PlcRobotControl", {{"port", port}});
   ASSERT_TRUE(robot) << robot.error().describe();
   auto connected = (*robot)->connect({});

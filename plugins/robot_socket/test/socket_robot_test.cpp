@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -16,6 +14,7 @@
 
 #include "engine/test_suite/robot_control_suite.hpp"
 #include "plugins/robot_socket/socket_robot_control.hpp"
+#include "tests/devices/loopback_port.hpp"
 #include "tests/devices/robot_sim_process.hpp"
 
 using namespace pdk;
@@ -33,19 +32,6 @@ test_suite::Subject demoCell() {
   s.cellDir = kDemoCell;
   s.pluginDirs = {PDK_BUILD_PLUGIN_DIR};
   return s;
-}
-
-/// A free port on 127.0.0.1 where nothing listens (bound, then closed again).
-int unusedPort() {
-  const int s = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t n = sizeof a;
-  ::bind(s, reinterpret_cast<sockaddr*>(&a), n);
-  ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &n);
-  ::close(s);
-  return ntohs(a.sin_port);
 }
 
 class SocketRobot : public ::testing::Test {
@@ -128,7 +114,7 @@ class SocketRobot : public ::testing::Test {
 TEST(SocketRobotLink, NoRobotAtTheAddressIsNotFoundNamingIt) {
   test_suite::Harness harness(demoCell());
   ASSERT_TRUE(harness.ok()) << harness.problem();
-  const int port = unusedPort();
+  const int port = test_devices::unusedLoopbackPort();
   auto robot = harness.create<RobotControl>("SocketRobotControl", {{"port", port}});
   ASSERT_TRUE(robot) << robot.error().describe();
   auto connected = (*robot)->connect({});
@@ -350,7 +336,7 @@ TEST(SocketRobotLink, ARobotOfAnotherProtocolVersionIsUnsupportedNamingBoth) {
 TEST(SocketRobotLink, WithConnectionListenTheRobotProgramConnectsOutToPickingDK) {
   test_suite::Harness harness(demoCell());
   ASSERT_TRUE(harness.ok()) << harness.problem();
-  const int port = unusedPort();
+  const int port = test_devices::unusedLoopbackPort();
   auto robot = harness.create<RobotControl>(
       "SocketRobotControl",
       {{"connection", "listen"}, {"port", port}, {"connect_timeout", 300.0}});
