@@ -209,7 +209,23 @@ Status GripperGrasping::configureCommon(const nlohmann::json& p, const ServiceCo
   return {};
 }
 
+GripperGrasping::PartAtRest GripperGrasping::partAtRest(const ObjectPose& object) const {
+  PartAtRest rest;
+  // The part being picked is not an obstacle: its own voxels are those within its bounding box,
+  // grown by a voxel's diagonal. A contact lies anywhere in an occupied voxel, and a voxel
+  // holding a point of the part's surface reaches up to that far from it: with less, the voxels
+  // of a tilted crown poke into the cup just above the face and the part blocks its own grasp.
+  // The same box is left out of the robot check's scene and of the planner's.
+  rest.ownVoxelsBox = object.pose;
+  rest.ownVoxelsBox.translation() = object.pose * partBoxCentre_;
+  rest.ownVoxelsSize =
+      partBoxSize_ + Eigen::Vector3d::Constant(2 * std::sqrt(3.0) * octreeResolution_);
+  rest.wallsTouched = tool_->partNearBin(object.pose, 0.0);
+  return rest;
+}
+
 std::optional<std::string> GripperGrasping::checkCandidate(const ObjectPose& object,
+                                                           const PartAtRest& rest,
                                                            const Pose& tcp, int pointIndex,
                                                            const std::vector<double>& seed,
                                                            std::vector<double>& qPick) {
@@ -226,7 +242,7 @@ std::optional<std::string> GripperGrasping::checkCandidate(const ObjectPose& obj
   // Checked as the planner checks that straight retreat: without padding, and leaving out the
   // walls the part already touches at rest (what touches at the start of a motion may).
   const Pose tcpFromPart = tcp.inverse() * object.pose;
-  const auto atRest = tool_->partNearBin(object.pose, 0.0);
+  const auto& atRest = rest.wallsTouched;
   for (const double share : {0.5, 1.0}) {
     const Pose lifted = alongApproach(tcp, share * point.approachDistance) * tcpFromPart;
     for (const auto& wall : tool_->partNearBin(lifted, 0.0))
@@ -234,18 +250,10 @@ std::optional<std::string> GripperGrasping::checkCandidate(const ObjectPose& obj
         return "the part would hit the " + wall + " as the tool lifts it out along the approach";
   }
   if (tool_->hasScene()) {
-    // The part being picked is not an obstacle: ignore contacts within its bounding box, grown
-    // by a voxel's diagonal. A contact lies anywhere in an occupied voxel, and a voxel holding a
-    // point of the part's surface reaches up to that far from it: with less, the voxels of a
-    // tilted crown poke into the cup just above the face and the part blocks its own grasp.
-    Pose ignore = object.pose;
-    ignore.translation() = object.pose * partBoxCentre_;
-    const Eigen::Vector3d ignoreSize =
-        partBoxSize_ + Eigen::Vector3d::Constant(2 * std::sqrt(3.0) * octreeResolution_);
     for (const auto& shape : fit.shapes) {
       const ToolShape swept = sweptAlongApproach(shape, point.approachDistance, 0.0);
-      const auto contacts =
-          tool_->sceneContacts(swept, tcp, ignore, ignoreSize, maxSceneContacts_ + 1);
+      const auto contacts = tool_->sceneContacts(swept, tcp, rest.ownVoxelsBox,
+                                                 rest.ownVoxelsSize, maxSceneContacts_ + 1);
       if (contacts > maxSceneContacts_)
         return "the " + shape.name + " would hit a neighbouring part (more than " +
                std::to_string(maxSceneContacts_) + " scene voxels in its path, max_scene_contacts)";
@@ -272,14 +280,10 @@ std::optional<std::string> GripperGrasping::checkCandidate(const ObjectPose& obj
 void GripperGrasping::graspsFor(const ObjectPose& object, const PointCloud* worldCloud,
                                 std::vector<grasping::PickCandidate>& out,
                                 const std::vector<double>& seed, std::stop_token stop) {
-  if (world_ && worldCloud) {
-    // The part's own voxels are those in its box grown by a voxel's diagonal, as in
-    // checkCandidate's sweep and in the planner: a neighbour just outside it is an obstacle.
-    Pose box = object.pose;
-    box.translation() = object.pose * partBoxCentre_;
-    const Eigen::Vector3d grown = Eigen::Vector3d::Constant(2 * std::sqrt(3.0) * octreeResolution_);
-    world_->setSceneCloud(worldCloud, box, partBoxSize_ + grown);
-  }
+  const PartAtRest rest = partAtRest(object);
+  // A neighbour just outside the part's own box is an obstacle to the robot too.
+  if (world_ && worldCloud)
+    world_->setSceneCloud(worldCloud, rest.ownVoxelsBox, rest.ownVoxelsSize);
   const double partTop = partBoxCentre_.z() + partBoxSize_.z() / 2;
   const double occlusion = grasping::occlusionOf(object, worldCloud, cell_.bin,
                                                  partBoxSize_.head<2>().norm() / 2, partTop + 0.01);
@@ -313,7 +317,7 @@ void GripperGrasping::graspsFor(const ObjectPose& object, const PointCloud* worl
           for (const auto& tcp : grasping::wristTurnVariants(leaned.tcp, point, cell_.bin)) {
             if (found >= maxGraspsPerPart_ || stop.stop_requested()) break;
             std::vector<double> q;
-            if (auto why = checkCandidate(object, tcp, i, seed, q)) {
+            if (auto why = checkCandidate(object, rest, tcp, i, seed, q)) {
               rejected.add(*why);
               ++variant;
               continue;

@@ -70,8 +70,16 @@ class GripperGrasping : public Grasping {
   void graspsFor(const ObjectPose& object, const PointCloud* worldCloud,
                  std::vector<grasping::PickCandidate>& out, const std::vector<double>& seed,
                  std::stop_token stop);
-  std::optional<std::string> checkCandidate(const ObjectPose& object, const Pose& tcp,
-                                            int pointIndex, const std::vector<double>& seed,
+  /// What the checks of one part's candidates share, worked out once per part.
+  struct PartAtRest {
+    Pose ownVoxelsBox;              ///< world pose of the box holding the part's own voxels
+    Eigen::Vector3d ownVoxelsSize;  ///< its size, m
+    std::vector<std::string> wallsTouched;  ///< bin walls and floor the part touches at rest
+  };
+  PartAtRest partAtRest(const ObjectPose& object) const;
+  std::optional<std::string> checkCandidate(const ObjectPose& object, const PartAtRest& rest,
+                                            const Pose& tcp, int pointIndex,
+                                            const std::vector<double>& seed,
                                             std::vector<double>& qPick);
 
   grasping::PickOrder order_ = grasping::PickOrder::HighestFirst;
